@@ -1,0 +1,7 @@
+# C++ benchmark programs: each prints its figures (and a ratio against a peer where one exists).
+# They are never run as tests; scripts/quickstart bench runs them.
+function(floatdock_add_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE floatdock_core)
+endfunction()
+floatdock_add_benchmark(bench_sparse_cholesky bench_sparse_cholesky.cpp)

@@ -1,0 +1,15 @@
+# floatdock._core: the one extension module. NO_EXTRAS keeps pybind11 from adding -flto, which
+# with GCC 12 + CGAL 5.5 makes PMP code segfault inside the module (BUILD.md).
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+
+pybind11_add_module(_core NO_EXTRAS
+  module.cpp
+  bind_core.cpp
+  bind_geometry.cpp)
+target_link_libraries(_core PRIVATE floatdock_core)
+target_compile_definitions(_core PRIVATE FLOATDOCK_VERSION="${PROJECT_VERSION}")
+set_target_properties(_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_compile_options(_core PRIVATE -Wall -Wextra)
+
+install(TARGETS _core LIBRARY DESTINATION floatdock)

@@ -1,0 +1,8 @@
+#pragma once
+// One bind_<area>() per area, called from module.cpp in dependency order.
+#include <pybind11/pybind11.h>
+
+namespace floatdock::bindings {
+void bind_core(pybind11::module_& m);
+void bind_geometry(pybind11::module_& m);
+}  // namespace floatdock::bindings

@@ -1,0 +1,8 @@
+#include "bindings.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "floatdock's C++ engine. Use the public package `floatdock`, not this module.";
+  m.attr("__version__") = FLOATDOCK_VERSION;
+  floatdock::bindings::bind_core(m);
+  floatdock::bindings::bind_geometry(m);
+}

@@ -1,0 +1,96 @@
+"""The ``floatdock`` command line: ``floatdock run``, ``floatdock check FILE``.
+
+Subcommands grow with the engine; each reports bad input as one clear line on stderr and a
+non-zero exit status, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+import floatdock as fd
+
+# The FD150 reference dock's pontoon as a box (REFERENCE_DOCK.md): 150 m × 40 m × 4.5 m.
+_DEFAULT_BOX = (150.0, 40.0, 4.5)
+
+
+def _hull_summary(hull: fd.Hull) -> str:
+    (x0, y0, z0), (x1, y1, z1) = hull.bounds
+    cx, cy, cz = hull.centroid
+    return "\n".join(
+        [
+            f"source         {hull.source}",
+            f"vertices       {len(hull.vertices)}",
+            f"triangles      {len(hull.triangles)}",
+            f"length x       {x0:.3f} .. {x1:.3f} m",
+            f"breadth y      {y0:.3f} .. {y1:.3f} m",
+            f"depth z        {z0:.3f} .. {z1:.3f} m",
+            f"volume         {hull.volume:.3f} m³",
+            f"centroid       ({cx:.3f}, {cy:.3f}, {cz:.3f}) m",
+            f"surface area   {hull.surface_area:.3f} m²",
+        ]
+    )
+
+
+def _run(args: argparse.Namespace) -> int:
+    length, breadth, depth = args.box
+    hull = fd.Hull.box(length, breadth, depth)
+    print(f"floatdock {fd.__version__}: the coupled simulation is not built yet; the hull of")
+    print(f"a {length:g} m × {breadth:g} m × {depth:g} m box (the FD150 pontoon by default):")
+    print(_hull_summary(hull))
+    return 0
+
+
+def _check(args: argparse.Namespace) -> int:
+    path = Path(args.model)
+    if path.suffix.lower() not in {".stl", ".obj", ".off", ".ply", ".gdf"}:
+        print(
+            f"floatdock check: '{path}': only mesh files (.stl .obj .off .ply .gdf) can be "
+            "checked so far",
+            file=sys.stderr,
+        )
+        return 2
+    hull = fd.Hull.from_file(path)
+    print("mesh is closed, manifold, outward-oriented and free of self-intersections")
+    print(_hull_summary(hull))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``floatdock`` command."""
+    parser = argparse.ArgumentParser(prog="floatdock", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action="version", version=f"floatdock {fd.__version__}")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    run = sub.add_parser("run", help="run the default case and print its summary")
+    run.add_argument(
+        "--box",
+        nargs=3,
+        type=float,
+        default=_DEFAULT_BOX,
+        metavar=("LENGTH", "BREADTH", "DEPTH"),
+        help="box dimensions in metres (default: the FD150 pontoon, 150 40 4.5)",
+    )
+    run.set_defaults(handler=_run)
+
+    check = sub.add_parser("check", help="validate a model file and print its summary")
+    check.add_argument("model", help="a mesh file (.stl, .obj, .off, .ply, .gdf)")
+    check.set_defaults(handler=_check)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``floatdock`` console script; returns the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.handler(args))
+    except (ValueError, OSError) as error:
+        print(f"floatdock {args.command}: {error}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

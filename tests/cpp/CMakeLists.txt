@@ -1,0 +1,18 @@
+# GoogleTest suites, one executable per area, each registered with ctest test by test.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# floatdock_add_test(NAME SOURCES...): a test executable linked with floatdock_core.
+function(floatdock_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE floatdock_core GTest::gtest_main)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_compile_definitions(${name} PRIVATE
+    FLOATDOCK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(geometry)
+add_subdirectory(simulation)
+add_subdirectory(structure)
