@@ -14,9 +14,9 @@ namespace floatdock::bindings {
 void bind_core(py::module_& m) {
   // Exceptions: InputError → floatdock.InputError(ValueError), MeshError → its subclass,
   // FileNotFound → FileNotFoundError. Translators registered later are tried first.
-  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  auto& input_error = py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   input_error.doc() = "Bad input: the message names the field, the value and what was expected.";
-  static py::exception<MeshError> mesh_error(m, "MeshError", input_error.ptr());
+  auto& mesh_error = py::register_exception<MeshError>(m, "MeshError", input_error.ptr());
   mesh_error.doc() = "A mesh that is not closed, manifold, outward-oriented and free of "
                      "self-intersections, or a mesh file that cannot be parsed.";
   py::register_exception_translator([](std::exception_ptr p) {
