@@ -1,1 +1,5 @@
-# Filled in by the adapter of this area.
+# Sources of the simulation area. The IDA adapter is the only code that sees SUNDIALS headers.
+floatdock_add_adapter(floatdock_ida_adapter
+  SOURCES ida_integrator.cpp
+  LIBRARIES SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
+            SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse)

@@ -1,1 +1,2 @@
-# Filled in by the adapter of this area.
+# GoogleTest suite of the simulation area.
+floatdock_add_test(simulation_test ida_integrator_test.cpp)
