@@ -22,5 +22,6 @@ endfunction()
 
 add_subdirectory(src/core)
 add_subdirectory(src/geometry)
+add_subdirectory(src/hydrostatics)
 add_subdirectory(src/simulation)
 add_subdirectory(src/structure)

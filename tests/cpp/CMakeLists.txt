@@ -14,5 +14,6 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(geometry)
+add_subdirectory(hydrostatics)
 add_subdirectory(simulation)
 add_subdirectory(structure)

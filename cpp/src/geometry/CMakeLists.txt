@@ -2,6 +2,7 @@
 target_sources(floatdock_core PRIVATE
   hull.cpp
   hull_builders.cpp
+  hull_sections.cpp
   mesh_io.cpp
   mesh_validation.cpp
   triangle_mesh.cpp)

@@ -4,6 +4,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/clip.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -12,6 +13,7 @@
 #include <CGAL/boost/graph/iterator.h>
 
 #include <array>
+#include <cmath>
 #include <exception>
 #include <iterator>
 
@@ -43,6 +45,27 @@ SurfaceMesh to_surface_mesh(const TriangleMesh& mesh) {
                 vertices[mesh.triangles(t, 2)]);
   }
   return sm;
+}
+
+void from_surface_mesh(const SurfaceMesh& sm, TriangleMesh& mesh) {
+  mesh.vertices.resize(static_cast<Eigen::Index>(sm.number_of_vertices()), 3);
+  std::vector<std::int32_t> index_of(sm.num_vertices(), -1);
+  Eigen::Index next = 0;
+  for (auto v : sm.vertices()) {
+    const Point& p = sm.point(v);
+    mesh.vertices.row(next) << p.x(), p.y(), p.z();
+    index_of[v.idx()] = static_cast<std::int32_t>(next++);
+  }
+  mesh.triangles.resize(static_cast<Eigen::Index>(sm.number_of_faces()), 3);
+  Eigen::Index t = 0;
+  for (auto f : sm.faces()) {
+    int corner = 0;
+    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) {
+      if (corner < 3) mesh.triangles(t, corner) = index_of[v.idx()];
+      ++corner;
+    }
+    ++t;
+  }
 }
 
 }  // namespace
@@ -94,26 +117,28 @@ bool triangulate(const PolygonSoup& soup, TriangleMesh& mesh) {
   SurfaceMesh sm;
   PMP::polygon_soup_to_polygon_mesh(to_cgal_points(soup.points), soup.polygons, sm);
   if (!CGAL::is_triangle_mesh(sm) && !PMP::triangulate_faces(sm)) return false;
-  mesh.vertices.resize(static_cast<Eigen::Index>(sm.number_of_vertices()), 3);
-  std::vector<std::int32_t> index_of(sm.num_vertices(), -1);
-  Eigen::Index next = 0;
-  for (auto v : sm.vertices()) {
-    const Point& p = sm.point(v);
-    mesh.vertices.row(next) << p.x(), p.y(), p.z();
-    index_of[v.idx()] = static_cast<std::int32_t>(next++);
-  }
-  mesh.triangles.resize(static_cast<Eigen::Index>(sm.number_of_faces()), 3);
-  Eigen::Index t = 0;
-  for (auto f : sm.faces()) {
-    int corner = 0;
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) {
-      if (corner < 3) mesh.triangles(t, corner) = index_of[v.idx()];
-      ++corner;
-    }
-    if (corner != 3) return false;
-    ++t;
-  }
+  if (!CGAL::is_triangle_mesh(sm)) return false;
+  from_surface_mesh(sm, mesh);
   return true;
+}
+
+bool clip_to_x_range(const TriangleMesh& mesh, double x_min, double x_max, TriangleMesh& out) {
+  try {
+    SurfaceMesh sm = to_surface_mesh(mesh);
+    // PMP::clip keeps the negative side of the plane a x + b y + c z + d = 0.
+    if (std::isfinite(x_max)) {
+      PMP::clip(sm, Kernel::Plane_3(1.0, 0.0, 0.0, -x_max), CGAL::parameters::clip_volume(true));
+    }
+    if (std::isfinite(x_min)) {
+      PMP::clip(sm, Kernel::Plane_3(-1.0, 0.0, 0.0, x_min), CGAL::parameters::clip_volume(true));
+    }
+    sm.collect_garbage();
+    if (sm.is_empty() || !CGAL::is_triangle_mesh(sm)) return false;
+    from_surface_mesh(sm, out);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 std::vector<std::pair<int, int>> self_intersecting_triangles(const TriangleMesh& mesh,

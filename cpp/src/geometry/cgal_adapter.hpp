@@ -31,4 +31,9 @@ bool triangulate(const PolygonSoup& soup, TriangleMesh& mesh);
 std::vector<std::pair<int, int>> self_intersecting_triangles(const TriangleMesh& mesh,
                                                              std::size_t max_pairs);
 
+/// The part of a closed mesh with x_min ≤ x ≤ x_max, closed by planar caps (PMP::clip with
+/// clip_volume). An infinite bound means no cut on that side. False if CGAL fails or the result
+/// is empty.
+bool clip_to_x_range(const TriangleMesh& mesh, double x_min, double x_max, TriangleMesh& out);
+
 }  // namespace floatdock::geometry::cgal_adapter

@@ -1,0 +1,28 @@
+#pragma once
+/// @file hull_sections.hpp
+/// A hull split into slabs between stations x_0 < … < x_n (PHYSICS.md §1): each slab is a
+/// closed sub-mesh, so that its buoyancy is the sectional load of the girder and its vertices can
+/// follow the girder's deflection.
+
+#include <vector>
+
+#include "floatdock/geometry/hull.hpp"
+
+namespace floatdock::geometry {
+
+/// Slab k lies between stations[k] and stations[k + 1] (body x, m) and is a closed,
+/// outward-oriented triangle mesh (the hull clipped by the two planes, caps included).
+struct HullSections {
+  std::vector<double> stations;       ///< ascending body x (m); size = slabs.size() + 1
+  std::vector<TriangleMesh> slabs;    ///< one closed mesh per station interval
+  double length = 0.0;                ///< x extent of the hull (m)
+  double x_min = 0.0;                 ///< aft end of the hull (m)
+};
+
+/// Splits `hull` at the requested stations (body x, m) with CGAL (PMP::clip, volume closed).
+/// The hull's own x extremes are always stations; requested stations outside (x_min, x_max)
+/// are dropped, and stations closer than 1e-9 L merge. With no stations the hull is one slab.
+/// MeshError if a slab cannot be built as a closed mesh.
+HullSections build_hull_sections(const Hull& hull, std::vector<double> stations);
+
+}  // namespace floatdock::geometry

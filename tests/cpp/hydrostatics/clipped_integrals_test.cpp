@@ -1,0 +1,166 @@
+// The clipping kernel against closed forms for a box (exact geometry: round-off tolerances,
+// 1e-12 relative), and its analytic derivatives against central finite differences.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "floatdock/core/rotation.hpp"
+#include "floatdock/geometry/hull_builders.hpp"
+#include "floatdock/geometry/hull_sections.hpp"
+#include "floatdock/hydrostatics/hull_hydrostatics.hpp"
+
+namespace fg = floatdock::geometry;
+namespace fh = floatdock::hydrostatics;
+
+namespace {
+constexpr double kL = 150.0, kB = 40.0, kD = 4.5;
+const double kRho = 1025.0, kG = 9.80665;
+
+fh::HydrostaticProperties at(const fg::HullSections& s, double draft, double heel, double trim) {
+  fh::HullWorkspace ws(s);
+  const auto pose = fh::pose_from_draft(s.x_min + 0.5 * s.length, draft, heel, trim);
+  fh::evaluate_hull(s, pose, Eigen::VectorXd(), ws);
+  return fh::hydrostatic_properties(s, pose, ws, kRho, kG);
+}
+}  // namespace
+
+TEST(BoxHydrostatics, UprightClosedForm) {
+  // V = LBT, KB = T/2, A = LB, BM_T = B²/(12T), BM_L = L²/(12T).
+  const auto sections = fg::build_hull_sections(fg::box_hull(kL, kB, kD), {});
+  const double T = 2.7;
+  const auto h = at(sections, T, 0.0, 0.0);
+  EXPECT_NEAR(h.volume, kL * kB * T, 1e-12 * kL * kB * T);
+  EXPECT_NEAR(h.kb, T / 2, 1e-12 * T);
+  EXPECT_NEAR(h.cob.x(), kL / 2, 1e-12 * kL);
+  EXPECT_NEAR(h.waterplane_area, kL * kB, 1e-12 * kL * kB);
+  EXPECT_NEAR(h.cof.x(), kL / 2, 1e-12 * kL);
+  EXPECT_NEAR(h.bmt, kB * kB / (12 * T), 1e-12 * kB);
+  EXPECT_NEAR(h.bml, kL * kL / (12 * T), 1e-12 * kL);
+  EXPECT_NEAR(h.draft_aft, T, 1e-12);
+  EXPECT_NEAR(h.draft_fwd, T, 1e-12);
+  // C33 = ρgA, C44 = ρg(∇ KB + I_T) about the keel origin (buoyancy part).
+  EXPECT_NEAR(h.stiffness(2, 2), kRho * kG * kL * kB, 1e-12 * kRho * kG * kL * kB);
+  const double c44 = kRho * kG * (kL * kB * T * T / 2 + kL * kB * kB * kB / 12);
+  EXPECT_NEAR(h.stiffness(3, 3), c44, 1e-12 * c44);
+}
+
+TEST(BoxHydrostatics, HeeledWallSidedClosedForm) {
+  // Before the deck edge immerses or the bilge emerges, the box's waterplane at heel φ is a
+  // rectangle B/cos φ wide; volume stays LBT for the mark draught T (the mark is on the
+  // centreline, the section's centre line), and the centre of buoyancy moves by
+  // y_B = −(B² tan φ)/(12 T) along the body's transverse axis, z_B = T/2 + B² tan² φ /(24 T)
+  // (the wall-sided formulas, e.g. Biran & López-Pulido 2014, §6.4).
+  const auto sections = fg::build_hull_sections(fg::box_hull(kL, kB, kD), {});
+  const double T = 2.5, phi = floatdock::core::radians_from_degrees(4.0);
+  ASSERT_LT(kB / 2 * std::tan(phi), std::min(T, kD - T));  // wall-sided range
+  const auto h = at(sections, T, phi, 0.0);
+  EXPECT_NEAR(h.volume, kL * kB * T, 1e-11 * kL * kB * T);
+  EXPECT_NEAR(h.cob.y(), -kB * kB * std::tan(phi) / (12 * T), 1e-11 * kB);
+  EXPECT_NEAR(h.cob.z(), T / 2 + kB * kB * std::pow(std::tan(phi), 2) / (24 * T), 1e-11 * kD);
+  EXPECT_NEAR(h.waterplane_area, kL * kB / std::cos(phi), 1e-11 * kL * kB);
+  EXPECT_NEAR(h.i_t, kL * std::pow(kB / std::cos(phi), 3) / 12, 1e-11 * kL * kB * kB * kB);
+}
+
+TEST(BoxHydrostatics, TrimmedClosedForm) {
+  // Trim θ by the bow: draughts T ∓ (L/2) tan θ at the ends (mark readings along body z).
+  const auto sections = fg::build_hull_sections(fg::box_hull(kL, kB, kD), {});
+  const double T = 2.5, theta = floatdock::core::radians_from_degrees(0.5);
+  const auto h = at(sections, T, 0.0, theta);
+  EXPECT_NEAR(h.volume, kL * kB * T, 1e-11 * kL * kB * T);
+  EXPECT_NEAR(h.draft_fwd - h.draft_aft, kL * std::tan(theta), 1e-11 * kL);
+  EXPECT_NEAR(h.cob.x(), kL / 2 + kL * kL * std::tan(theta) / (12 * T), 1e-10 * kL);
+}
+
+TEST(BoxHydrostatics, EmergedAndSubmerged) {
+  const auto sections = fg::build_hull_sections(fg::box_hull(10, 4, 2), {});
+  const auto out = at(sections, -1.0, 0.0, 0.0);
+  EXPECT_EQ(out.volume, 0.0);
+  EXPECT_EQ(out.waterplane_area, 0.0);
+  const auto deep = at(sections, 7.0, 0.3, 0.2);
+  EXPECT_NEAR(deep.volume, 80.0, 1e-12 * 80);
+  EXPECT_NEAR(deep.waterplane_area, 0.0, 1e-12);
+  EXPECT_LT((deep.cob - Eigen::Vector3d(5, 0, 1)).norm(), 1e-12 * 10);
+}
+
+TEST(HullSections, SlabsSumToTheWholeAndCarryTheSectionalLoad) {
+  // Slabs of a box at 8 stations: volumes L_k B T each, centred in their interval.
+  const auto hull = fg::box_hull(kL, kB, kD);
+  std::vector<double> stations;
+  for (int k = 1; k < 8; ++k) stations.push_back(18.75 * k);
+  const auto sections = fg::build_hull_sections(hull, stations);
+  ASSERT_EQ(sections.slabs.size(), 8u);
+  const double T = 3.0;
+  const auto h = at(sections, T, 0.0, 0.0);
+  for (std::size_t k = 0; k < 8; ++k) {
+    EXPECT_NEAR(h.slab_volume[k], 18.75 * kB * T, 1e-11 * kL * kB * T);
+    EXPECT_NEAR(h.slab_lcb[k], 18.75 * (k + 0.5), 1e-10 * kL);
+  }
+  EXPECT_NEAR(h.volume, kL * kB * T, 1e-11 * kL * kB * T);
+}
+
+TEST(HullSections, DeflectionOffsetsMoveTheSlabs) {
+  // A uniform offset w raises the whole hull: the volume is LB(T − w).
+  const auto sections = fg::build_hull_sections(fg::box_hull(kL, kB, kD), {50.0, 100.0});
+  fh::HullWorkspace ws(sections);
+  const auto pose = fh::pose_from_draft(75.0, 3.0, 0.0, 0.0);
+  Eigen::VectorXd w = Eigen::VectorXd::Constant(sections.stations.size(), 0.1);
+  fh::evaluate_hull(sections, pose, w, ws);
+  EXPECT_NEAR(ws.total.volume, kL * kB * 2.9, 1e-10 * kL * kB);
+  // A hogging deflection (ends down 0.1 m, middle stations 0): linear in each slab.
+  w << 0.0, 0.1, 0.1, 0.0;
+  fh::evaluate_hull(sections, pose, w, ws);
+  const double expected = kL * kB * 3.0 - kB * (0.5 * 50 * 0.1 + 50 * 0.1 + 0.5 * 50 * 0.1);
+  EXPECT_NEAR(ws.total.volume, expected, 1e-10 * kL * kB);
+}
+
+TEST(BuoyancyStiffness, MatchesFiniteDifferences) {
+  // −∂(F_z, M_x, M_y)/∂(heave, roll, pitch) by central differences of the exact integrals
+  // (h = 1e-6: truncation ~ h² · |∂³|, well below 1e-6 relative).
+  const auto sections =
+      fg::build_hull_sections(fg::box_hull(150, 40, 8.0), {40.0, 90.0});
+  const double rg = kRho * kG;
+  for (const auto& [draft, heel, trim] :
+       {std::tuple{3.0, 0.05, 0.01}, std::tuple{7.0, -0.1, 0.02}, std::tuple{4.4, 0.02, -0.01}}) {
+    const auto base = fh::pose_from_draft(75, draft, heel, trim);
+    fh::HullWorkspace ws(sections);
+    auto wrench = [&](const Eigen::Vector3d& dt, const Eigen::Vector3d& omega) {
+      // Move the body: translate by dt and rotate by omega (small, E axes) about its origin.
+      fh::FloatingPose p = base;
+      const Eigen::Matrix3d R =
+          Eigen::AngleAxisd(omega.norm(), omega.norm() > 0 ? omega.normalized()
+                                                           : Eigen::Vector3d::UnitX())
+              .toRotationMatrix() *
+          fh::rotation_of(base);
+      // Evaluate with the general rotation: transform the slab vertices by hand.
+      ws.total.reset();
+      for (std::size_t k = 0; k < sections.slabs.size(); ++k) {
+        auto& V = ws.vertices_E[k];
+        V = sections.slabs[k].vertices * R.transpose();
+        V.rowwise() += (Eigen::Vector3d(0, 0, p.z_origin) + dt).transpose();
+        fh::ClippedIntegrals s;
+        fh::accumulate_below_plane(V, sections.slabs[k].triangles, 0.0, s);
+        ws.total += s;
+      }
+      const Eigen::Vector3d origin = Eigen::Vector3d(0, 0, p.z_origin) + dt;
+      const auto& s = ws.total;
+      // Moments of the buoyancy about the moved origin.
+      return Eigen::Vector3d(rg * s.volume, rg * (s.first_moment.y() - s.volume * origin.y()),
+                             -rg * (s.first_moment.x() - s.volume * origin.x()));
+    };
+    fh::evaluate_hull(sections, base, Eigen::VectorXd(), ws);
+    const auto props = fh::hydrostatic_properties(sections, base, ws, kRho, kG);
+    const double h = 1e-6;
+    for (int j = 0; j < 6; ++j) {
+      Eigen::Vector3d dt = Eigen::Vector3d::Zero(), om = Eigen::Vector3d::Zero();
+      Eigen::Vector3d dt2 = dt, om2 = om;
+      (j < 3 ? dt(j) : om(j - 3)) = h;
+      (j < 3 ? dt2(j) : om2(j - 3)) = -h;
+      const Eigen::Vector3d fd = -(wrench(dt, om) - wrench(dt2, om2)) / (2 * h);
+      const double scale = props.stiffness.cwiseAbs().maxCoeff();
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(props.stiffness(2 + i, j), fd(i), 1e-6 * scale)
+            << "draft " << draft << " row " << 2 + i << " col " << j;
+      }
+    }
+  }
+}
