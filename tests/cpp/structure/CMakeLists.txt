@@ -1,1 +1,2 @@
-# Filled in by the adapter of this area.
+# GoogleTest suite of the structure area.
+floatdock_add_test(structure_test sparse_cholesky_test.cpp)
