@@ -5,4 +5,5 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = FLOATDOCK_VERSION;
   floatdock::bindings::bind_core(m);
   floatdock::bindings::bind_geometry(m);
+  floatdock::bindings::bind_hydrostatics(m);
 }

@@ -7,22 +7,38 @@ y to port, z up from the keel. See ``docs/notation.md`` for the naming of frames
 
 from floatdock._core import (
     Environment,
+    EquilibriumResult,
     Hull,
+    HullSections,
+    HydrostaticProperties,
     InputError,
     MeshError,
+    cross_curves,
+    equilibrium,
     heel_trim_yaw_from_rotation,
+    hydrostatics,
     rotation_from_heel_trim_yaw,
 )
 from floatdock._core import __version__ as _core_version
+from floatdock.stability import GzCurve, curves_of_form, gz_curve
 
 __version__: str = _core_version
 
 __all__ = [
     "Environment",
+    "EquilibriumResult",
+    "GzCurve",
     "Hull",
+    "HullSections",
+    "HydrostaticProperties",
     "InputError",
     "MeshError",
     "__version__",
+    "cross_curves",
+    "curves_of_form",
+    "equilibrium",
+    "gz_curve",
     "heel_trim_yaw_from_rotation",
+    "hydrostatics",
     "rotation_from_heel_trim_yaw",
 ]

@@ -2,11 +2,12 @@
 floatdock's C++ engine. Use the public package `floatdock`, not this module.
 """
 from __future__ import annotations
+import collections.abc
 import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Environment', 'Hull', 'InputError', 'MeshError', 'heel_trim_yaw_from_rotation', 'rotation_from_heel_trim_yaw']
+__all__: list[str] = ['Environment', 'EquilibriumResult', 'Hull', 'HullSections', 'HydrostaticProperties', 'InputError', 'MeshError', 'cross_curves', 'equilibrium', 'heel_trim_yaw_from_rotation', 'hydrostatics', 'rotation_from_heel_trim_yaw']
 class InputError(ValueError):
     """
     Bad input: the message names the field, the value and what was expected.
@@ -99,9 +100,219 @@ class Hull:
         """
         Enclosed volume (m³).
         """
+class HullSections:
+    """
+    A hull split into closed slabs between stations (body x, m), for sectional buoyancy and deflected hydrostatics.
+    """
+    def __init__(self, hull: Hull, stations: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = []) -> None:
+        """
+        Splits `hull` at `stations` (body x, m) with CGAL; the hull's ends are always stations.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def length(self) -> float:
+        """
+        x extent of the hull (m).
+        """
+    @property
+    def num_slabs(self) -> int:
+        ...
+    @property
+    def stations(self) -> list[float]:
+        """
+        Station x positions (m), ascending.
+        """
+class HydrostaticProperties:
+    """
+    Hydrostatics at one pose (SI units; positions in the body frame; second moments about axes through the centre of flotation parallel to the earth x axis).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def bml(self) -> float:
+        """
+        I_L/∇ (m).
+        """
+    @property
+    def bmt(self) -> float:
+        """
+        I_T/∇ (m).
+        """
+    @property
+    def cob(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Centre of buoyancy, body (x, y, z) (m).
+        """
+    @property
+    def cof(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Centre of flotation, body (x, y) (m).
+        """
+    @property
+    def displacement(self) -> float:
+        """
+        ρ∇ (kg).
+        """
+    @property
+    def draft_aft(self) -> float:
+        """
+        Mark at the aft end (m).
+        """
+    @property
+    def draft_fwd(self) -> float:
+        """
+        Mark at the fore end (m).
+        """
+    @property
+    def draft_mid(self) -> float:
+        """
+        Mark at x = L/2 (m).
+        """
+    @property
+    def i_l(self) -> float:
+        """
+        Longitudinal second moment (m⁴).
+        """
+    @property
+    def i_t(self) -> float:
+        """
+        Transverse second moment (m⁴).
+        """
+    @property
+    def i_tl(self) -> float:
+        """
+        Product moment (m⁴).
+        """
+    @property
+    def kb(self) -> float:
+        """
+        Body z of the centre of buoyancy (m).
+        """
+    @property
+    def kml(self) -> float:
+        """
+        KB + BM_L (m).
+        """
+    @property
+    def kmt(self) -> float:
+        """
+        KB + BM_T (m).
+        """
+    @property
+    def slab_lcb(self) -> list[float]:
+        """
+        Body x of each slab's centre of buoyancy (m).
+        """
+    @property
+    def slab_volume(self) -> list[float]:
+        """
+        Displaced volume of each slab (m³).
+        """
+    @property
+    def stiffness(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+        """
+        6×6 buoyancy stiffness about the body origin, earth axes (surge, sway, heave, roll, pitch, yaw), SI units per metre and per radian; no gravity terms.
+        """
+    @property
+    def volume(self) -> float:
+        """
+        Displaced volume ∇ (m³).
+        """
+    @property
+    def waterplane_area(self) -> float:
+        """
+        (m²)
+        """
+class EquilibriumResult:
+    """
+    Free-floating equilibrium: status, pose and hydrostatics.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def draft(self) -> float:
+        """
+        Mark reading at x = L/2 (m).
+        """
+    @property
+    def gm_l(self) -> float:
+        """
+        Longitudinal metacentric height (m).
+        """
+    @property
+    def gm_t(self) -> float:
+        """
+        Transverse metacentric height, solid masses only (m).
+        """
+    @property
+    def heel(self) -> float:
+        """
+        Heel (deg, + = starboard down).
+        """
+    @property
+    def hydrostatics(self) -> HydrostaticProperties:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def status(self) -> str:
+        """
+        'converged', 'sinks', 'max_iterations' or 'no_descent'.
+        """
+    @property
+    def trim(self) -> float:
+        """
+        Trim (deg, + = bow down).
+        """
+def _curves_of_form(hull: typing.Any, drafts: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> dict:
+    """
+    Upright hydrostatics at each draught (m) as a dict of arrays (SI units; tpc in kg/cm, mctc in kg·m/cm).
+    """
+@typing.overload
+def _gz_curve(hull: HullSections, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], heels: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, free_trim: bool = True, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> dict:
+    """
+    Righting levers at the given heels (deg): a dict of arrays 'heel' (deg), 'gz' (m), 'kn' (m), 'draft' (m), 'trim' (deg), 'converged'. free_trim balances the pitch moment at each heel; otherwise the trim is held at its upright equilibrium value.
+    """
+@typing.overload
+def _gz_curve(hull: Hull, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], heels: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, free_trim: bool = True, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> dict:
+    """
+    Righting levers at the given heels (deg): a dict of arrays 'heel' (deg), 'gz' (m), 'kn' (m), 'draft' (m), 'trim' (deg), 'converged'. free_trim balances the pitch moment at each heel; otherwise the trim is held at its upright equilibrium value.
+    """
+def cross_curves(hull: typing.Any, displacements: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], heels: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, lcg: typing.SupportsFloat | typing.SupportsIndex, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    Cross curves: KN (m) with free trim, shape (len(displacements), len(heels)); displacements in kg, heels in degrees, the centre of gravity on the keel at body x = lcg (m). NaN where there is no balance.
+    """
+@typing.overload
+def equilibrium(hull: HullSections, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> EquilibriumResult:
+    """
+    Free-floating equilibrium of the hull carrying `mass` (kg) with its centre of gravity `cog` (body x, y, z, m). A hull that cannot carry the mass returns status 'sinks'.
+    """
+@typing.overload
+def equilibrium(hull: Hull, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> EquilibriumResult:
+    """
+    Free-floating equilibrium of the hull carrying `mass` (kg) with its centre of gravity `cog` (body x, y, z, m). A hull that cannot carry the mass returns status 'sinks'.
+    """
 def heel_trim_yaw_from_rotation(rotation: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> tuple[float, float, float]:
     """
     Inverse of rotation_from_heel_trim_yaw: (heel, trim, yaw) in degrees, trim in [-90, 90].
+    """
+@typing.overload
+def hydrostatics(hull: Hull, draft: typing.SupportsFloat | typing.SupportsIndex, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> HydrostaticProperties:
+    """
+    Exact hydrostatics at a pose: `draft` is the mark reading at x = L/2 on the centreline (m), heel and trim in degrees (heel + = starboard down, trim + = bow down). `station_offsets` (m, one per station) deflect a HullSections vertically.
+    """
+@typing.overload
+def hydrostatics(hull: HullSections, draft: typing.SupportsFloat | typing.SupportsIndex, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665, station_offsets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] = ...) -> HydrostaticProperties:
+    """
+    Exact hydrostatics at a pose: `draft` is the mark reading at x = L/2 on the centreline (m), heel and trim in degrees (heel + = starboard down, trim + = bow down). `station_offsets` (m, one per station) deflect a HullSections vertically.
     """
 def rotation_from_heel_trim_yaw(heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
     """

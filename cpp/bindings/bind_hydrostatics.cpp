@@ -1,0 +1,335 @@
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "floatdock/core/errors.hpp"
+#include "floatdock/core/rotation.hpp"
+#include "floatdock/geometry/hull.hpp"
+#include "floatdock/geometry/hull_sections.hpp"
+#include "floatdock/hydrostatics/curves.hpp"
+#include "floatdock/hydrostatics/equilibrium.hpp"
+#include "floatdock/hydrostatics/hull_hydrostatics.hpp"
+
+namespace py = pybind11;
+
+namespace floatdock::bindings {
+namespace {
+
+using geometry::HullSections;
+using hydrostatics::EquilibriumOptions;
+using hydrostatics::EquilibriumResult;
+using hydrostatics::HydrostaticProperties;
+using core::degrees_from_radians;
+using core::radians_from_degrees;
+
+// Angles at the boundary are degrees; hydrostatics needs |heel|, |trim| < 90°.
+void check_angle(const char* name, double degrees) {
+  require_finite(std::string(name) + " (deg)", degrees);
+  if (!(std::abs(degrees) < 90.0)) {
+    throw InputError(std::string(name) + ": " + format_number(degrees) +
+                     " deg; expected |" + name + "| < 90 deg");
+  }
+}
+
+EquilibriumOptions options_of(double rho, double g) {
+  require_positive("rho (kg/m³)", rho);
+  require_positive("g (m/s²)", g);
+  EquilibriumOptions options;
+  options.rho = rho;
+  options.g = g;
+  return options;
+}
+
+HydrostaticProperties hydrostatics_at(const HullSections& sections, double draft, double heel,
+                                      double trim, double rho, double g,
+                                      const Eigen::VectorXd& offsets) {
+  require_finite("draft (m)", draft);
+  check_angle("heel", heel);
+  check_angle("trim", trim);
+  require_positive("rho (kg/m³)", rho);
+  require_positive("g (m/s²)", g);
+  if (offsets.size() > 0 && !offsets.allFinite()) {
+    throw InputError("station_offsets: expected finite values (m)");
+  }
+  hydrostatics::HullWorkspace workspace(sections);
+  const auto pose = hydrostatics::pose_from_draft(sections.x_min + 0.5 * sections.length, draft,
+                                                  radians_from_degrees(heel),
+                                                  radians_from_degrees(trim));
+  hydrostatics::evaluate_hull(sections, pose, offsets, workspace);
+  return hydrostatics::hydrostatic_properties(sections, pose, workspace, rho, g);
+}
+
+hydrostatics::MassProperties load_of(double mass, const Eigen::Vector3d& cog) {
+  return hydrostatics::MassProperties{mass, cog};
+}
+
+py::dict gz_curve_arrays(const HullSections& sections, double mass, const Eigen::Vector3d& cog,
+                         const std::vector<double>& heels, bool free_trim, double rho, double g) {
+  std::vector<double> heels_rad;
+  heels_rad.reserve(heels.size());
+  for (double heel : heels) {
+    check_angle("heel", heel);
+    heels_rad.push_back(radians_from_degrees(heel));
+  }
+  std::vector<hydrostatics::GzPoint> curve;
+  {
+    py::gil_scoped_release release;
+    curve = hydrostatics::gz_curve(sections, load_of(mass, cog), heels_rad, free_trim,
+                                   options_of(rho, g));
+  }
+  const auto n = static_cast<py::ssize_t>(curve.size());
+  py::array_t<double> heel(n), gz(n), kn(n), draft(n), trim(n);
+  py::array_t<bool> converged(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const auto& p = curve[static_cast<std::size_t>(i)];
+    heel.mutable_at(i) = heels[static_cast<std::size_t>(i)];
+    gz.mutable_at(i) = p.gz;
+    kn.mutable_at(i) = p.kn;
+    draft.mutable_at(i) = p.draft;
+    trim.mutable_at(i) = degrees_from_radians(p.trim);
+    converged.mutable_at(i) = p.converged;
+  }
+  py::dict out;
+  out["heel"] = heel;
+  out["gz"] = gz;
+  out["kn"] = kn;
+  out["draft"] = draft;
+  out["trim"] = trim;
+  out["converged"] = converged;
+  return out;
+}
+
+HullSections sections_of(const py::object& hull) {
+  if (py::isinstance<HullSections>(hull)) return hull.cast<HullSections>();
+  return geometry::build_hull_sections(hull.cast<const geometry::Hull&>(), {});
+}
+
+// Curves of form as a dict of arrays, one entry per draught.
+py::dict curves_of_form_arrays(const HullSections& sections, const std::vector<double>& drafts,
+                               double rho, double g) {
+  require_positive("rho (kg/m³)", rho);
+  require_positive("g (m/s²)", g);
+  std::vector<HydrostaticProperties> table;
+  {
+    py::gil_scoped_release release;
+    table = hydrostatics::curves_of_form(sections, drafts, rho, g);
+  }
+  const auto n = static_cast<py::ssize_t>(table.size());
+  auto column = [&](auto field) {
+    py::array_t<double> a(n);
+    for (py::ssize_t i = 0; i < n; ++i) a.mutable_at(i) = field(table[static_cast<size_t>(i)]);
+    return a;
+  };
+  using H = const HydrostaticProperties&;
+  py::dict out;
+  out["draft"] = py::array_t<double>(n, drafts.data());
+  out["volume"] = column([](H h) { return h.volume; });
+  out["displacement"] = column([](H h) { return h.displacement; });
+  out["lcb"] = column([](H h) { return h.cob.x(); });
+  out["kb"] = column([](H h) { return h.kb; });
+  out["waterplane_area"] = column([](H h) { return h.waterplane_area; });
+  out["lcf"] = column([](H h) { return h.cof.x(); });
+  out["i_t"] = column([](H h) { return h.i_t; });
+  out["i_l"] = column([](H h) { return h.i_l; });
+  out["bmt"] = column([](H h) { return h.bmt; });
+  out["bml"] = column([](H h) { return h.bml; });
+  out["kmt"] = column([](H h) { return h.kmt; });
+  out["kml"] = column([](H h) { return h.kml; });
+  // Tonnes per centimetre immersion and moment to change trim one centimetre (textbook
+  // definitions: TPC = ρ A / 100 (kg/cm), MCTC = Δ GM_L / (100 L) ≈ ρ I_L / (100 L)).
+  const double length = sections.length;
+  out["tpc"] = column([&](H h) { return rho * h.waterplane_area / 100.0; });
+  out["mctc"] = column([&](H h) { return rho * h.i_l / (100.0 * length); });
+  return out;
+}
+
+}  // namespace
+
+void bind_hydrostatics(py::module_& m) {
+  py::class_<HullSections>(m, "HullSections",
+                           "A hull split into closed slabs between stations (body x, m), for "
+                           "sectional buoyancy and deflected hydrostatics.")
+      .def(py::init([](const geometry::Hull& hull, std::vector<double> stations) {
+             return geometry::build_hull_sections(hull, std::move(stations));
+           }),
+           py::arg("hull"), py::arg("stations") = std::vector<double>{},
+           py::call_guard<py::gil_scoped_release>(),
+           "Splits `hull` at `stations` (body x, m) with CGAL; the hull's ends are always "
+           "stations.")
+      .def_readonly("stations", &HullSections::stations, "Station x positions (m), ascending.")
+      .def_readonly("length", &HullSections::length, "x extent of the hull (m).")
+      .def_property_readonly("num_slabs", [](const HullSections& s) { return s.slabs.size(); })
+      .def("__repr__", [](const HullSections& s) {
+        return "<HullSections: " + std::to_string(s.slabs.size()) + " slabs over " +
+               format_number(s.length) + " m>";
+      });
+
+  py::class_<HydrostaticProperties>(
+      m, "HydrostaticProperties",
+      "Hydrostatics at one pose (SI units; positions in the body frame; second moments about "
+      "axes through the centre of flotation parallel to the earth x axis).")
+      .def_readonly("volume", &HydrostaticProperties::volume, "Displaced volume ∇ (m³).")
+      .def_readonly("displacement", &HydrostaticProperties::displacement, "ρ∇ (kg).")
+      .def_readonly("cob", &HydrostaticProperties::cob, "Centre of buoyancy, body (x, y, z) (m).")
+      .def_readonly("waterplane_area", &HydrostaticProperties::waterplane_area, "(m²)")
+      .def_readonly("cof", &HydrostaticProperties::cof,
+                    "Centre of flotation, body (x, y) (m).")
+      .def_readonly("i_t", &HydrostaticProperties::i_t, "Transverse second moment (m⁴).")
+      .def_readonly("i_l", &HydrostaticProperties::i_l, "Longitudinal second moment (m⁴).")
+      .def_readonly("i_tl", &HydrostaticProperties::i_tl, "Product moment (m⁴).")
+      .def_readonly("kb", &HydrostaticProperties::kb, "Body z of the centre of buoyancy (m).")
+      .def_readonly("bmt", &HydrostaticProperties::bmt, "I_T/∇ (m).")
+      .def_readonly("bml", &HydrostaticProperties::bml, "I_L/∇ (m).")
+      .def_readonly("kmt", &HydrostaticProperties::kmt, "KB + BM_T (m).")
+      .def_readonly("kml", &HydrostaticProperties::kml, "KB + BM_L (m).")
+      .def_readonly("draft_mid", &HydrostaticProperties::draft_mid, "Mark at x = L/2 (m).")
+      .def_readonly("draft_aft", &HydrostaticProperties::draft_aft, "Mark at the aft end (m).")
+      .def_readonly("draft_fwd", &HydrostaticProperties::draft_fwd, "Mark at the fore end (m).")
+      .def_readonly("slab_volume", &HydrostaticProperties::slab_volume,
+                    "Displaced volume of each slab (m³).")
+      .def_readonly("slab_lcb", &HydrostaticProperties::slab_lcb,
+                    "Body x of each slab's centre of buoyancy (m).")
+      .def_readonly("stiffness", &HydrostaticProperties::stiffness,
+                    "6×6 buoyancy stiffness about the body origin, earth axes (surge, sway, "
+                    "heave, roll, pitch, yaw), SI units per metre and per radian; no gravity "
+                    "terms.")
+      .def("__repr__", [](const HydrostaticProperties& h) {
+        return "<HydrostaticProperties volume=" + format_number(h.volume) +
+               " m³, waterplane_area=" + format_number(h.waterplane_area) +
+               " m², kmt=" + format_number(h.kmt) + " m>";
+      });
+
+  auto hydrostatics_doc =
+      "Exact hydrostatics at a pose: `draft` is the mark reading at x = L/2 on the centreline "
+      "(m), heel and trim in degrees (heel + = starboard down, trim + = bow down). "
+      "`station_offsets` (m, one per station) deflect a HullSections vertically.";
+  m.def(
+      "hydrostatics",
+      [](const geometry::Hull& hull, double draft, double heel, double trim, double rho,
+         double g) {
+        const auto sections = geometry::build_hull_sections(hull, {});
+        return hydrostatics_at(sections, draft, heel, trim, rho, g, Eigen::VectorXd());
+      },
+      py::arg("hull"), py::arg("draft"), py::arg("heel") = 0.0, py::arg("trim") = 0.0,
+      py::kw_only(), py::arg("rho") = 1025.0, py::arg("g") = 9.80665, hydrostatics_doc);
+  m.def(
+      "hydrostatics",
+      [](const HullSections& sections, double draft, double heel, double trim, double rho,
+         double g, const Eigen::VectorXd& station_offsets) {
+        return hydrostatics_at(sections, draft, heel, trim, rho, g, station_offsets);
+      },
+      py::arg("hull"), py::arg("draft"), py::arg("heel") = 0.0, py::arg("trim") = 0.0,
+      py::kw_only(), py::arg("rho") = 1025.0, py::arg("g") = 9.80665,
+      py::arg("station_offsets") = Eigen::VectorXd(), hydrostatics_doc);
+
+  py::class_<EquilibriumResult>(m, "EquilibriumResult",
+                                "Free-floating equilibrium: status, pose and hydrostatics.")
+      .def_property_readonly("status",
+                             [](const EquilibriumResult& e) { return to_string(e.status); },
+                             "'converged', 'sinks', 'max_iterations' or 'no_descent'.")
+      .def_property_readonly("converged",
+                             [](const EquilibriumResult& e) {
+                               return e.status == hydrostatics::EquilibriumStatus::kConverged;
+                             })
+      .def_readonly("message", &EquilibriumResult::message)
+      .def_readonly("iterations", &EquilibriumResult::iterations)
+      .def_property_readonly(
+          "draft", [](const EquilibriumResult& e) { return e.hydrostatics.draft_mid; },
+          "Mark reading at x = L/2 (m).")
+      .def_property_readonly(
+          "heel", [](const EquilibriumResult& e) { return degrees_from_radians(e.pose.heel); },
+          "Heel (deg, + = starboard down).")
+      .def_property_readonly(
+          "trim", [](const EquilibriumResult& e) { return degrees_from_radians(e.pose.trim); },
+          "Trim (deg, + = bow down).")
+      .def_readonly("hydrostatics", &EquilibriumResult::hydrostatics)
+      .def_readonly("gm_t", &EquilibriumResult::gm_t,
+                    "Transverse metacentric height, solid masses only (m).")
+      .def_readonly("gm_l", &EquilibriumResult::gm_l, "Longitudinal metacentric height (m).")
+      .def("__repr__", [](const EquilibriumResult& e) {
+        return "<EquilibriumResult " + std::string(to_string(e.status)) +
+               ": draft=" + format_number(e.hydrostatics.draft_mid) +
+               " m, heel=" + format_number(degrees_from_radians(e.pose.heel)) +
+               " deg, trim=" + format_number(degrees_from_radians(e.pose.trim)) + " deg>";
+      });
+
+  auto equilibrium_doc =
+      "Free-floating equilibrium of the hull carrying `mass` (kg) with its centre of gravity "
+      "`cog` (body x, y, z, m). A hull that cannot carry the mass returns status 'sinks'.";
+  m.def(
+      "equilibrium",
+      [](const HullSections& sections, double mass, const Eigen::Vector3d& cog, double rho,
+         double g) {
+        const auto options = options_of(rho, g);
+        py::gil_scoped_release release;
+        return hydrostatics::solve_equilibrium(sections, load_of(mass, cog), options);
+      },
+      py::arg("hull"), py::arg("mass"), py::arg("cog"), py::kw_only(), py::arg("rho") = 1025.0,
+      py::arg("g") = 9.80665, equilibrium_doc);
+  m.def(
+      "equilibrium",
+      [](const geometry::Hull& hull, double mass, const Eigen::Vector3d& cog, double rho,
+         double g) {
+        const auto options = options_of(rho, g);
+        py::gil_scoped_release release;
+        const auto sections = geometry::build_hull_sections(hull, {});
+        return hydrostatics::solve_equilibrium(sections, load_of(mass, cog), options);
+      },
+      py::arg("hull"), py::arg("mass"), py::arg("cog"), py::kw_only(), py::arg("rho") = 1025.0,
+      py::arg("g") = 9.80665, equilibrium_doc);
+
+  auto gz_doc =
+      "Righting levers at the given heels (deg): a dict of arrays 'heel' (deg), 'gz' (m), 'kn' "
+      "(m), 'draft' (m), 'trim' (deg), 'converged'. free_trim balances the pitch moment at each "
+      "heel; otherwise the trim is held at its upright equilibrium value.";
+  m.def(
+      "_gz_curve",
+      [](const HullSections& sections, double mass, const Eigen::Vector3d& cog,
+         const std::vector<double>& heels, bool free_trim, double rho, double g) {
+        return gz_curve_arrays(sections, mass, cog, heels, free_trim, rho, g);
+      },
+      py::arg("hull"), py::arg("mass"), py::arg("cog"), py::arg("heels"), py::kw_only(),
+      py::arg("free_trim") = true, py::arg("rho") = 1025.0, py::arg("g") = 9.80665, gz_doc);
+  m.def(
+      "_gz_curve",
+      [](const geometry::Hull& hull, double mass, const Eigen::Vector3d& cog,
+         const std::vector<double>& heels, bool free_trim, double rho, double g) {
+        const auto sections = geometry::build_hull_sections(hull, {});
+        return gz_curve_arrays(sections, mass, cog, heels, free_trim, rho, g);
+      },
+      py::arg("hull"), py::arg("mass"), py::arg("cog"), py::arg("heels"), py::kw_only(),
+      py::arg("free_trim") = true, py::arg("rho") = 1025.0, py::arg("g") = 9.80665, gz_doc);
+
+  m.def(
+      "_curves_of_form",
+      [](const py::object& hull, const std::vector<double>& drafts, double rho, double g) {
+        return curves_of_form_arrays(sections_of(hull), drafts, rho, g);
+      },
+      py::arg("hull"), py::arg("drafts"), py::kw_only(), py::arg("rho") = 1025.0,
+      py::arg("g") = 9.80665,
+      "Upright hydrostatics at each draught (m) as a dict of arrays (SI units; tpc in kg/cm, "
+      "mctc in kg·m/cm).");
+  m.def(
+      "cross_curves",
+      [](const py::object& hull, const std::vector<double>& displacements,
+         const std::vector<double>& heels, double lcg, double rho, double g) {
+        std::vector<double> heels_rad;
+        for (double heel : heels) {
+          check_angle("heel", heel);
+          heels_rad.push_back(radians_from_degrees(heel));
+        }
+        const auto sections = sections_of(hull);
+        const auto options = options_of(rho, g);
+        py::gil_scoped_release release;
+        return hydrostatics::cross_curves(sections, displacements, heels_rad, lcg, options);
+      },
+      py::arg("hull"), py::arg("displacements"), py::arg("heels"), py::kw_only(),
+      py::arg("lcg"), py::arg("rho") = 1025.0, py::arg("g") = 9.80665,
+      "Cross curves: KN (m) with free trim, shape (len(displacements), len(heels)); "
+      "displacements in kg, heels in degrees, the centre of gravity on the keel at body x = "
+      "lcg (m). NaN where there is no balance.");
+}
+
+}  // namespace floatdock::bindings
