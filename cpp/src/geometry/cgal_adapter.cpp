@@ -2,6 +2,9 @@
 // compiled without LTO (see BUILD.md: LTO + CGAL 5.5 + GCC 12 segfaults in PMP).
 #include "cgal_adapter.hpp"
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/clip.h>
@@ -152,6 +155,28 @@ std::vector<std::pair<int, int>> self_intersecting_triangles(const TriangleMesh&
     pairs.emplace_back(static_cast<int>(a.idx()), static_cast<int>(b.idx()));
   }
   return pairs;
+}
+
+std::vector<double> lowest_vertical_hits(const TriangleMesh& mesh,
+                                         const std::vector<Eigen::Vector2d>& points) {
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  const SurfaceMesh sm = to_surface_mesh(mesh);
+  Tree tree(faces(sm).first, faces(sm).second, sm);
+  const double z_start = mesh.vertices.col(2).minCoeff() - 1.0;
+  std::vector<double> z(points.size(), NAN);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Kernel::Ray_3 ray(Point(points[k].x(), points[k].y(), z_start),
+                            Kernel::Direction_3(0.0, 0.0, 1.0));
+    const auto hit = tree.first_intersection(ray);
+    if (!hit) continue;
+    if (const Point* p = boost::get<Point>(&hit->first)) {
+      z[k] = p->z();
+    } else if (const auto* s = boost::get<Kernel::Segment_3>(&hit->first)) {
+      z[k] = std::min(s->source().z(), s->target().z());  // the ray runs along a face
+    }
+  }
+  return z;
 }
 
 }  // namespace floatdock::geometry::cgal_adapter

@@ -36,4 +36,9 @@ std::vector<std::pair<int, int>> self_intersecting_triangles(const TriangleMesh&
 /// is empty.
 bool clip_to_x_range(const TriangleMesh& mesh, double x_min, double x_max, TriangleMesh& out);
 
+/// For each plan point (x, y), the lowest z at which the vertical line through it meets the
+/// mesh (AABB tree, ray shot upwards from below the mesh); NaN where it misses.
+std::vector<double> lowest_vertical_hits(const TriangleMesh& mesh,
+                                         const std::vector<Eigen::Vector2d>& points);
+
 }  // namespace floatdock::geometry::cgal_adapter
