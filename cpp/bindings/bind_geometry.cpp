@@ -11,6 +11,7 @@
 
 #include "bindings.hpp"
 #include "floatdock/core/errors.hpp"
+#include "floatdock/geometry/height_map.hpp"
 #include "floatdock/geometry/hull.hpp"
 #include "floatdock/geometry/hull_builders.hpp"
 
@@ -72,6 +73,22 @@ void bind_geometry(py::module_& m) {
                   py::arg("depth"),
                   "Rectangular box x in [0, length], y in [-breadth/2, breadth/2], "
                   "z in [0, depth] (m).")
+      .def_static("u_dock", &geometry::u_dock_hull, py::arg("length"), py::arg("breadth"),
+                  py::arg("pontoon_depth"), py::arg("wall_width"), py::arg("wall_top"),
+                  py::arg("stations") = std::vector<double>{},
+                  "Floating-dock U-section prism (m): pontoon y in [-B/2, B/2], z in [0, "
+                  "pontoon_depth], wing walls of wall_width on the outer edges up to wall_top; "
+                  "`stations` add vertices at those x.")
+      .def_static("wigley", &geometry::wigley_hull, py::arg("length"), py::arg("breadth"),
+                  py::arg("draft"), py::arg("depth"), py::arg("n_length") = 40,
+                  py::arg("n_depth") = 20,
+                  "Wigley form y = ±(B/2)(1 − ξ²)(1 − ζ²) below the design draught, wall-sided "
+                  "above it, flat deck at `depth` (m); volume below the draught 4/9·L·B·T.")
+      .def_static("from_offsets", &geometry::offsets_hull, py::arg("stations"),
+                  py::arg("waterlines"), py::arg("half_breadths"),
+                  py::arg("source") = "Hull.from_offsets",
+                  "Symmetric hull from an offsets table: half-breadths (m) at each station x "
+                  "(rows, ascending) and waterline z (columns, ascending).")
       .def_static(
           "from_file",
           [](const std::filesystem::path& path) { return Hull::from_file(path.string()); },
@@ -112,6 +129,19 @@ void bind_geometry(py::module_& m) {
                std::to_string(hull.mesh().num_triangles()) +
                " triangles, volume " + format_number(hull.volume()) + " m³>";
       });
+
+  py::class_<geometry::HeightMap>(m, "HeightMap",
+                                  "Hull-bottom height z_bottom(x, y) (body frame, m) on a grid, "
+                                  "NaN where the vertical line misses the hull.")
+      .def_property_readonly("x", &geometry::HeightMap::x, "Grid x (m), ascending.")
+      .def_property_readonly("y", &geometry::HeightMap::y, "Grid y (m), ascending.")
+      .def_property_readonly("z_bottom", &geometry::HeightMap::z_bottom,
+                             "Bottom heights (m), shape (len(x), len(y)).")
+      .def("height_at", py::vectorize(&geometry::HeightMap::height_at), py::arg("x"),
+           py::arg("y"), "Bilinear interpolation at plan positions (m); NaN outside.");
+  m.def("hull_bottom_height_map", &geometry::hull_bottom_height_map, py::arg("hull"),
+        py::arg("x"), py::arg("y"), py::call_guard<py::gil_scoped_release>(),
+        "Samples the lowest hull point above each (x[i], y[j]) by ray shooting (CGAL).");
 }
 
 }  // namespace floatdock::bindings

@@ -8,6 +8,7 @@ y to port, z up from the keel. See ``docs/notation.md`` for the naming of frames
 from floatdock._core import (
     Environment,
     EquilibriumResult,
+    HeightMap,
     Hull,
     HullSections,
     HydrostaticProperties,
@@ -16,6 +17,7 @@ from floatdock._core import (
     cross_curves,
     equilibrium,
     heel_trim_yaw_from_rotation,
+    hull_bottom_height_map,
     hydrostatics,
     rotation_from_heel_trim_yaw,
 )
@@ -28,6 +30,7 @@ __all__ = [
     "Environment",
     "EquilibriumResult",
     "GzCurve",
+    "HeightMap",
     "Hull",
     "HullSections",
     "HydrostaticProperties",
@@ -39,6 +42,7 @@ __all__ = [
     "equilibrium",
     "gz_curve",
     "heel_trim_yaw_from_rotation",
+    "hull_bottom_height_map",
     "hydrostatics",
     "rotation_from_heel_trim_yaw",
 ]

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Environment', 'EquilibriumResult', 'Hull', 'HullSections', 'HydrostaticProperties', 'InputError', 'MeshError', 'cross_curves', 'equilibrium', 'heel_trim_yaw_from_rotation', 'hydrostatics', 'rotation_from_heel_trim_yaw']
+__all__: list[str] = ['Environment', 'EquilibriumResult', 'HeightMap', 'Hull', 'HullSections', 'HydrostaticProperties', 'InputError', 'MeshError', 'cross_curves', 'equilibrium', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hydrostatics', 'rotation_from_heel_trim_yaw']
 class InputError(ValueError):
     """
     Bad input: the message names the field, the value and what was expected.
@@ -55,6 +55,21 @@ class Hull:
         """
         Reads and validates an STL, OBJ, OFF, PLY or WAMIT .gdf mesh (coordinates as in the file, metres). Raises FileNotFoundError, or MeshError naming the defect.
         """
+    @staticmethod
+    def from_offsets(stations: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], waterlines: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], half_breadths: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], source: str = 'Hull.from_offsets') -> Hull:
+        """
+        Symmetric hull from an offsets table: half-breadths (m) at each station x (rows, ascending) and waterline z (columns, ascending).
+        """
+    @staticmethod
+    def u_dock(length: typing.SupportsFloat | typing.SupportsIndex, breadth: typing.SupportsFloat | typing.SupportsIndex, pontoon_depth: typing.SupportsFloat | typing.SupportsIndex, wall_width: typing.SupportsFloat | typing.SupportsIndex, wall_top: typing.SupportsFloat | typing.SupportsIndex, stations: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = []) -> Hull:
+        """
+        Floating-dock U-section prism (m): pontoon y in [-B/2, B/2], z in [0, pontoon_depth], wing walls of wall_width on the outer edges up to wall_top; `stations` add vertices at those x.
+        """
+    @staticmethod
+    def wigley(length: typing.SupportsFloat | typing.SupportsIndex, breadth: typing.SupportsFloat | typing.SupportsIndex, draft: typing.SupportsFloat | typing.SupportsIndex, depth: typing.SupportsFloat | typing.SupportsIndex, n_length: typing.SupportsInt | typing.SupportsIndex = 40, n_depth: typing.SupportsInt | typing.SupportsIndex = 20) -> Hull:
+        """
+        Wigley form y = ±(B/2)(1 − ξ²)(1 − ζ²) below the design draught, wall-sided above it, flat deck at `depth` (m); volume below the draught 4/9·L·B·T.
+        """
     def __init__(self, vertices: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], triangles: typing.Annotated[numpy.typing.ArrayLike, numpy.int64]) -> None:
         """
         From arrays: vertices (n, 3) in metres, triangles (m, 3) vertex indices, counter-clockwise seen from outside.
@@ -99,6 +114,29 @@ class Hull:
     def volume(self) -> float:
         """
         Enclosed volume (m³).
+        """
+class HeightMap:
+    """
+    Hull-bottom height z_bottom(x, y) (body frame, m) on a grid, NaN where the vertical line misses the hull.
+    """
+    def height_at(self, x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], y: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> typing.Any:
+        """
+        Bilinear interpolation at plan positions (m); NaN outside.
+        """
+    @property
+    def x(self) -> list[float]:
+        """
+        Grid x (m), ascending.
+        """
+    @property
+    def y(self) -> list[float]:
+        """
+        Grid y (m), ascending.
+        """
+    @property
+    def z_bottom(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Bottom heights (m), shape (len(x), len(y)).
         """
 class HullSections:
     """
@@ -303,6 +341,10 @@ def equilibrium(hull: Hull, mass: typing.SupportsFloat | typing.SupportsIndex, c
 def heel_trim_yaw_from_rotation(rotation: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> tuple[float, float, float]:
     """
     Inverse of rotation_from_heel_trim_yaw: (heel, trim, yaw) in degrees, trim in [-90, 90].
+    """
+def hull_bottom_height_map(hull: Hull, x: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], y: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> HeightMap:
+    """
+    Samples the lowest hull point above each (x[i], y[j]) by ray shooting (CGAL).
     """
 @typing.overload
 def hydrostatics(hull: Hull, draft: typing.SupportsFloat | typing.SupportsIndex, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> HydrostaticProperties:

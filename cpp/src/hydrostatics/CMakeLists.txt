@@ -2,6 +2,7 @@
 target_sources(floatdock_core PRIVATE
   clipped_integrals.cpp
   curves.cpp
+  dock_criteria.cpp
   equilibrium.cpp
   floating_pose.cpp
   hull_hydrostatics.cpp)

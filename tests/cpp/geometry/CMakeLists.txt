@@ -1,2 +1,2 @@
 # GoogleTest suite of the geometry area.
-floatdock_add_test(geometry_test height_map_test.cpp mesh_integrals_test.cpp mesh_validation_test.cpp mesh_io_test.cpp)
+floatdock_add_test(geometry_test height_map_test.cpp mesh_integrals_test.cpp mesh_validation_test.cpp mesh_io_test.cpp hull_builders_test.cpp)
