@@ -44,17 +44,14 @@ volume and LCB are within 1 % of the specification.
 
 The mesh
 --------
-Built by floatdock's offsets mesher (``fd.Hull.from_offsets``) when the binding exists. Until
-then :func:`offsets_mesh` below mirrors cpp/src/geometry/hull_builders.cpp (OffsetsMesher)
-line by line: same zero threshold, same vertex and triangle order, same diagonal rule; the
-result is validated by floatdock itself (``fd.Hull(vertices, triangles)``), and the C++ test
+Built by floatdock's offsets mesher (``fd.Hull.from_offsets``, the same code as
+cpp/src/geometry/hull_builders.cpp's ``offsets_hull``); the C++ test
 OffsetsHull.ShippedRv115MeshMatchesItsTable checks that the STL is the mesh offsets_hull builds
 from the CSV.
 """
 
 from __future__ import annotations
 
-import itertools
 from pathlib import Path
 
 import numpy as np
@@ -191,87 +188,9 @@ def tune(volume_target: float, lcb_target: float) -> tuple[float, float]:
     return fineness_for(shift), shift
 
 
-def offsets_mesh(x: np.ndarray, z: np.ndarray, h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Mirror of floatdock's C++ OffsetsMesher (cpp/src/geometry/hull_builders.cpp).
-
-    Same vertices and triangles, in the same order. To be replaced by fd.Hull.from_offsets.
-    """
-    m, n = h.shape
-    h = np.where(h < 1e-9 * h.max(), 0.0, h)
-    zero = h == 0.0
-    points: list[tuple[float, float, float]] = []
-    port = np.full((m, n), -1, dtype=np.int64)
-    starboard = np.full((m, n), -1, dtype=np.int64)
-    for i in range(m):
-        for j in range(n):
-            port[i, j] = len(points)
-            points.append((x[i], h[i, j], z[j]))
-            if zero[i, j]:
-                starboard[i, j] = port[i, j]
-            else:
-                starboard[i, j] = len(points)
-                points.append((x[i], -h[i, j], z[j]))
-    triangles: list[tuple[int, int, int]] = []
-
-    def skin(a, b, c):  # port orientation (outward +y), then the starboard mirror
-        triangles.append((port[a], port[b], port[c]))
-        triangles.append((starboard[a], starboard[c], starboard[b]))
-
-    for i in range(m - 1):
-        for j in range(n - 1):
-            q = [(i, j), (i, j + 1), (i + 1, j + 1), (i + 1, j)]  # a, d, c, b
-            zq = [bool(zero[e]) for e in q]
-            zeros = sum(zq)
-            if zeros == 4:
-                continue
-            if zeros == 3:
-                k = zq.index(False)
-                skin(q[(k + 3) % 4], q[k], q[(k + 1) % 4])
-                continue
-            if zq[0] and zq[2]:
-                diagonal_ac = False
-            elif zq[1] and zq[3]:
-                diagonal_ac = True
-            else:
-                diagonal_ac = abs(h[q[2]] - h[q[0]]) <= abs(h[q[1]] - h[q[3]])
-            if diagonal_ac:
-                skin(q[0], q[1], q[2])
-                skin(q[2], q[3], q[0])
-            else:
-                skin(q[1], q[2], q[3])
-                skin(q[3], q[0], q[1])
-
-    def cap(row, reverse):
-        for e0, e1 in itertools.pairwise(row):
-            p0, s0, p1, s1 = port[e0], starboard[e0], port[e1], starboard[e1]
-            new = []
-            if zero[e0] and zero[e1]:
-                continue
-            if zero[e0]:
-                new = [(p0, s1, p1)]
-            elif zero[e1]:
-                new = [(p0, s0, s1)]
-            else:
-                new = [(p0, s0, s1), (p0, s1, p1)]
-            triangles.extend((a, c, b) if reverse else (a, b, c) for a, b, c in new)
-
-    cap([(i, 0) for i in range(m)], True)  # bottom
-    cap([(i, n - 1) for i in range(m)], False)  # deck
-    cap([(0, j) for j in range(n)], False)  # transom
-    cap([(m - 1, j) for j in range(n)], True)  # bow end
-    tri = np.array(triangles, dtype=np.int64)
-    used = np.zeros(len(points), dtype=bool)
-    used[tri.ravel()] = True
-    new_index = np.cumsum(used) - 1
-    return np.array(points)[used], new_index[tri]
-
-
 def build_hull(h: np.ndarray) -> fd.Hull:
-    """The floatdock hull of the table (C++ builder when bound, else the mirror)."""
-    if hasattr(fd.Hull, "from_offsets"):
-        return fd.Hull.from_offsets(STATIONS, WATERLINES, h)
-    vertices, triangles = offsets_mesh(STATIONS, WATERLINES, h)
-    return fd.Hull(vertices, triangles)
+    """The floatdock hull of the table (the C++ offsets mesher)."""
+    return fd.Hull.from_offsets(STATIONS, WATERLINES, h)
 
 
 def submerged(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
