@@ -5,4 +5,5 @@ target_sources(floatdock_core PRIVATE
   dock_criteria.cpp
   equilibrium.cpp
   floating_pose.cpp
-  hull_hydrostatics.cpp)
+  hull_hydrostatics.cpp
+  tank.cpp)

@@ -21,32 +21,61 @@ struct Balance {
 class BalanceProblem {
  public:
   BalanceProblem(const geometry::HullSections& sections, const MassProperties& load,
-                 const EquilibriumOptions& options)
+                 const EquilibriumOptions& options, const BallastLoad& ballast)
       : sections_(sections),
         load_(load),
         options_(options),
+        ballast_(ballast),
         workspace_(sections),
-        target_volume_(load.mass / options.rho) {}
+        tank_workspace_(has_tanks() ? *ballast.tanks : TankSet()) {
+    double water_mass = 0.0;
+    if (has_tanks()) {
+      for (std::size_t i = 0; i < ballast.tanks->size(); ++i) {
+        water_mass += (*ballast.tanks)[i].density() * ballast.volumes[static_cast<Eigen::Index>(i)];
+      }
+    }
+    target_volume_ = (load.mass + water_mass) / options.rho;
+    solid_volume_ = load.mass / options.rho;
+  }
 
+  bool has_tanks() const { return ballast_.tanks != nullptr && ballast_.tanks->size() > 0; }
   double target_volume() const { return target_volume_; }
   HullWorkspace& workspace() { return workspace_; }
+  const TankSetWorkspace& tank_workspace() const { return tank_workspace_; }
 
   Balance evaluate(const FloatingPose& pose) {
     evaluate_hull(sections_, pose, Eigen::VectorXd(), workspace_);
     const ClippedIntegrals& s = workspace_.total;
     const Eigen::Matrix3d R = rotation_of(pose);
     const Eigen::Vector3d g = R * load_.cog;  // G relative to the body origin, E axes
+    const double Vs = solid_volume_;
     Balance b;
-    b.r << s.volume - target_volume_, s.first_moment.x() - target_volume_ * g.x(),
-        s.first_moment.y() - target_volume_ * g.y();
-    // d/d(δt, ω): the clipped region, minus the mass moving with the body.
+    b.r << s.volume - target_volume_, s.first_moment.x() - Vs * g.x(),
+        s.first_moment.y() - Vs * g.y();
+    // d/d(δt, ω): the clipped region, minus the masses moving with the body.
     Eigen::Matrix<double, 3, 6> D = clipped_region_derivative(s, -pose.z_origin, false);
-    D(1, 0) -= target_volume_;
-    D(1, 4) -= target_volume_ * g.z();
-    D(1, 5) += target_volume_ * g.y();
-    D(2, 1) -= target_volume_;
-    D(2, 3) += target_volume_ * g.z();
-    D(2, 5) -= target_volume_ * g.x();
+    D(1, 0) -= Vs;
+    D(1, 4) -= Vs * g.z();
+    D(1, 5) += Vs * g.y();
+    D(2, 1) -= Vs;
+    D(2, 3) += Vs * g.z();
+    D(2, 5) -= Vs * g.x();
+    if (has_tanks()) {
+      // Tank water, re-levelled at this pose: its weight at the clipped centroid, and its
+      // derivative at fixed volume (the free-surface effect).
+      evaluate_tanks(*ballast_.tanks, pose, ballast_.volumes, tank_workspace_);
+      for (std::size_t i = 0; i < ballast_.tanks->size(); ++i) {
+        const TankState& t = tank_workspace_.states[i];
+        const double ratio = (*ballast_.tanks)[i].density() / options_.rho;
+        b.r(1) -= ratio * t.water.first_moment.x();
+        b.r(2) -= ratio * t.water.first_moment.y();
+        if (t.volume > 0.0) {
+          const auto Dw = clipped_region_derivative(t.water, t.level - pose.z_origin, true);
+          D.row(1) -= ratio * Dw.row(1);
+          D.row(2) -= ratio * Dw.row(2);
+        }
+      }
+    }
     // (δt, ω) per unit change of z_origin, heel, trim: d/dheel of R_y(θ)R_x(φ) is a rotation
     // about R_y(θ) e_x, d/dtrim about e_y, both about the body origin.
     Eigen::Matrix<double, 6, 3> T = Eigen::Matrix<double, 6, 3>::Zero();
@@ -56,6 +85,22 @@ class BalanceProblem {
     T(4, 2) = 1.0;
     b.J = D * T;
     return b;
+  }
+
+  // The centre of gravity of load and water at the last evaluated pose, E (from the body
+  // origin) and the total mass.
+  Eigen::Vector3d total_cog_E(const FloatingPose& pose, double& total_mass) const {
+    Eigen::Vector3d moment = load_.mass * (rotation_of(pose) * load_.cog);
+    total_mass = load_.mass;
+    if (has_tanks()) {
+      for (std::size_t i = 0; i < ballast_.tanks->size(); ++i) {
+        const TankState& t = tank_workspace_.states[i];
+        Eigen::Vector3d c = t.centroid_E - Eigen::Vector3d(0.0, 0.0, pose.z_origin);
+        moment += t.mass * c;
+        total_mass += t.mass;
+      }
+    }
+    return moment / total_mass;
   }
 
   // Residual scaled to be dimensionless: volume by V_t, moments by V_t L.
@@ -72,8 +117,11 @@ class BalanceProblem {
   const geometry::HullSections& sections_;
   MassProperties load_;
   EquilibriumOptions options_;
+  BallastLoad ballast_;
   HullWorkspace workspace_;
-  double target_volume_;
+  TankSetWorkspace tank_workspace_;
+  double target_volume_ = 0.0;
+  double solid_volume_ = 0.0;
 };
 
 struct NewtonOutcome {
@@ -186,12 +234,12 @@ bool upright_origin_height(BalanceProblem& problem, double& z_origin) {
   return true;
 }
 
-// GM_T, GM_L of a free-floating body from the total stiffness with heave eliminated.
-void metacentric_heights(const HydrostaticProperties& h, const MassProperties& load,
-                         const FloatingPose& pose, double g, double& gm_t, double& gm_l) {
-  const Eigen::Vector3d g_E = rotation_of(pose) * load.cog;  // G from the body origin, E
+// GM_T, GM_L of a free-floating body from the total stiffness with heave eliminated, for a
+// total mass with its centre of gravity g_E (from the body origin, E axes) frozen in the body.
+void metacentric_heights(const HydrostaticProperties& h, double mass, const Eigen::Vector3d& g_E,
+                         double g, double& gm_t, double& gm_l) {
   Eigen::Matrix<double, 6, 6> C = h.stiffness;
-  const double W = load.mass * g;
+  const double W = mass * g;
   C(3, 3) -= W * g_E.z();
   C(3, 5) += W * g_E.x();
   C(4, 4) -= W * g_E.z();
@@ -201,11 +249,22 @@ void metacentric_heights(const HydrostaticProperties& h, const MassProperties& l
   gm_l = (C(4, 4) - C(4, 2) * C(2, 4) / C(2, 2)) / W;
 }
 
-void validate(const MassProperties& load, const EquilibriumOptions& options) {
+void validate(const MassProperties& load, const EquilibriumOptions& options,
+              const BallastLoad& ballast) {
   require_positive("mass (kg)", load.mass);
   if (!load.cog.allFinite()) throw InputError("cog: expected three finite coordinates (m)");
   require_positive("rho (kg/m³)", options.rho);
   require_positive("g (m/s²)", options.g);
+  const std::size_t n = ballast.tanks ? ballast.tanks->size() : 0;
+  if (static_cast<std::size_t>(ballast.volumes.size()) != n) {
+    throw InputError("tank volumes: " + std::to_string(ballast.volumes.size()) +
+                     " values for " + std::to_string(n) + " tanks");
+  }
+  // Each volume within [0, capacity] (evaluate_tank's check, naming the tank), before solving.
+  if (n > 0) {
+    TankSetWorkspace workspace(*ballast.tanks);
+    evaluate_tanks(*ballast.tanks, FloatingPose{}, ballast.volumes, workspace);
+  }
 }
 
 }  // namespace
@@ -221,16 +280,16 @@ const char* to_string(EquilibriumStatus status) {
 }
 
 EquilibriumResult solve_equilibrium(const geometry::HullSections& sections,
-                                    const MassProperties& load,
-                                    const EquilibriumOptions& options) {
-  validate(load, options);
-  BalanceProblem problem(sections, load, options);
+                                    const MassProperties& load, const EquilibriumOptions& options,
+                                    const BallastLoad& ballast) {
+  validate(load, options, ballast);
+  BalanceProblem problem(sections, load, options, ballast);
   EquilibriumResult result;
   double z0 = 0.0;
   if (!upright_origin_height(problem, z0)) {
     result.status = EquilibriumStatus::kSinks;
     result.message = "the fully submerged hull displaces less than the mass of " +
-                     format_number(load.mass) + " kg";
+                     format_number(problem.target_volume() * options.rho) + " kg";
     return result;
   }
   const bool all[3] = {true, true, true};
@@ -241,7 +300,19 @@ EquilibriumResult solve_equilibrium(const geometry::HullSections& sections,
   problem.evaluate(out.pose);
   result.hydrostatics =
       hydrostatic_properties(sections, out.pose, problem.workspace(), options.rho, options.g);
-  metacentric_heights(result.hydrostatics, load, out.pose, options.g, result.gm_t, result.gm_l);
+  double total_mass = 0.0;
+  const Eigen::Vector3d g_E = problem.total_cog_E(out.pose, total_mass);
+  result.total.mass = total_mass;
+  result.total.cog = rotation_of(out.pose).transpose() * g_E;
+  metacentric_heights(result.hydrostatics, total_mass, g_E, options.g, result.gm_t_solid,
+                      result.gm_l_solid);
+  result.tanks = problem.tank_workspace().states;
+  if (!result.tanks.empty() && result.hydrostatics.volume > 0.0) {
+    result.free_surface =
+        free_surface_correction(result.tanks, options.rho, result.hydrostatics.volume);
+  }
+  result.gm_t = result.gm_t_solid - result.free_surface.transverse;
+  result.gm_l = result.gm_l_solid - result.free_surface.longitudinal;
   result.message = std::string(to_string(out.status)) + " after " +
                    std::to_string(out.iterations) + " Newton iterations";
   return result;
@@ -249,17 +320,17 @@ EquilibriumResult solve_equilibrium(const geometry::HullSections& sections,
 
 std::vector<GzPoint> gz_curve(const geometry::HullSections& sections, const MassProperties& load,
                               const std::vector<double>& heels, bool free_trim,
-                              const EquilibriumOptions& options) {
-  validate(load, options);
+                              const EquilibriumOptions& options, const BallastLoad& ballast) {
+  validate(load, options, ballast);
   for (double heel : heels) require_finite("heel", heel);
-  const EquilibriumResult upright = solve_equilibrium(sections, load, options);
+  const EquilibriumResult upright = solve_equilibrium(sections, load, options, ballast);
   std::vector<GzPoint> curve;
   curve.reserve(heels.size());
   if (upright.status == EquilibriumStatus::kSinks) {
     for (double heel : heels) curve.push_back(GzPoint{heel, NAN, NAN, NAN, NAN, false});
     return curve;
   }
-  BalanceProblem problem(sections, load, options);
+  BalanceProblem problem(sections, load, options, ballast);
   // Continuation: each heel starts from the previous solution.
   FloatingPose pose = upright.pose;
   pose.heel = 0.0;
@@ -268,10 +339,10 @@ std::vector<GzPoint> gz_curve(const geometry::HullSections& sections, const Mass
   for (double heel : heels) {
     pose.heel = heel;
     const NewtonOutcome out = newton(problem, pose, active);
-    const Balance b = problem.evaluate(out.pose);
-    (void)b;
+    problem.evaluate(out.pose);  // tank water re-levelled at this heel
     const ClippedIntegrals& s = problem.workspace().total;
-    const Eigen::Vector3d g_E = rotation_of(out.pose) * load.cog;
+    double total_mass = 0.0;
+    const Eigen::Vector3d g_E = problem.total_cog_E(out.pose, total_mass);
     GzPoint p;
     p.heel = heel;
     p.converged = out.status == EquilibriumStatus::kConverged;

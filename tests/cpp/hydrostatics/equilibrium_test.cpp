@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 
+#include "floatdock/core/errors.hpp"
 #include "floatdock/core/rotation.hpp"
 #include "floatdock/geometry/hull_builders.hpp"
 #include "floatdock/hydrostatics/equilibrium.hpp"
@@ -98,4 +99,49 @@ TEST(GzCurve, WallSidedFormulaForABox) {
       EXPECT_NEAR(p.trim, 0.0, 1e-12);
     }
   }
+}
+
+TEST(GzCurve, SlackTankInABoxFollowsTheWallSidedFreeSurfaceShift) {
+  // A box barge with one slack box tank, both wall-sided over the heels tested. The water's
+  // centroid moves in the tank's axes like a box's centre of buoyancy: by −b² tan φ/(12 d)
+  // across and b² tan² φ/(24 d) up (d the water depth, b the tank breadth), so in E its y
+  // changes by Δy = −(b² tan φ/(12 d)) cos φ − (b² tan² φ/(24 d)) sin φ, and
+  // GZ = GZ_solid + (m_w/M) Δy with GZ_solid the wall-sided formula for the total KG with the
+  // water frozen at its upright centroid. Exact geometry: 1e-9.
+  const double T = 4.0, l = 40.0, b = 10.0, d = 2.0, rho = 1025.0;
+  const fh::TankSet tanks({fh::box_tank("C", 30, 70, -5, 5, 0.5, 4.5, 1.0, rho)});
+  const double m_w = rho * l * b * d, M = rho * kL * kB * T, m = M - m_w, KG_s = 6.0;
+  fh::BallastLoad ballast{&tanks, Eigen::VectorXd::Constant(1, l * b * d)};
+  const double KG = (m * KG_s + m_w * (0.5 + d / 2)) / M;
+  const double BM = kB * kB / (12 * T), GM = T / 2 + BM - KG;
+  std::vector<double> heels;
+  for (double deg = 0; deg <= 20.0; deg += 4.0) heels.push_back(radians_from_degrees(deg));
+  const auto curve =
+      fh::gz_curve(box_sections(), {m, {kL / 2, 0, KG_s}}, heels, true, {}, ballast);
+  for (const auto& p : curve) {
+    ASSERT_TRUE(p.converged);
+    const double t = std::tan(p.heel);
+    const double solid = std::sin(p.heel) * (GM + 0.5 * BM * t * t);
+    const double shift = -(b * b * t / (12 * d)) * std::cos(p.heel) -
+                         (b * b * t * t / (24 * d)) * std::sin(p.heel);
+    EXPECT_NEAR(p.gz, solid + m_w / M * shift, 1e-9) << "heel " << p.heel;
+  }
+  // Upright: GM = GM_solid − ρ_t i_t/(ρ∇) with i_t = l b³/12.
+  const auto eq = fh::solve_equilibrium(box_sections(), {m, {kL / 2, 0, KG_s}}, {}, ballast);
+  ASSERT_EQ(eq.status, fh::EquilibriumStatus::kConverged);
+  EXPECT_NEAR(eq.gm_t_solid, GM, 1e-9);
+  EXPECT_NEAR(eq.free_surface.transverse, (l * b * b * b / 12) / (kL * kB * T), 1e-12);
+  EXPECT_NEAR(eq.gm_t, GM - (l * b * b * b / 12) / (kL * kB * T), 1e-9);
+  EXPECT_NEAR(eq.total.mass, M, 1e-6);
+  EXPECT_NEAR(eq.total.cog.z(), KG, 1e-9);
+}
+
+TEST(Equilibrium, TankVolumeAboveCapacityIsAnInputError) {
+  const fh::TankSet tanks({fh::box_tank("P3", 30, 70, -5, 5, 0.5, 4.5, 1.0)});
+  fh::BallastLoad ballast{&tanks, Eigen::VectorXd::Constant(1, 5000.0)};
+  EXPECT_THROW(fh::solve_equilibrium(box_sections(), {1e6, {50, 0, 5}}, {}, ballast),
+               floatdock::InputError);
+  fh::BallastLoad wrong_size{&tanks, Eigen::VectorXd::Zero(2)};
+  EXPECT_THROW(fh::solve_equilibrium(box_sections(), {1e6, {50, 0, 5}}, {}, wrong_size),
+               floatdock::InputError);
 }

@@ -9,6 +9,7 @@
 
 #include "floatdock/geometry/hull_sections.hpp"
 #include "floatdock/hydrostatics/hull_hydrostatics.hpp"
+#include "floatdock/hydrostatics/tank.hpp"
 
 namespace floatdock::hydrostatics {
 
@@ -16,6 +17,14 @@ namespace floatdock::hydrostatics {
 struct MassProperties {
   double mass = 0.0;
   Eigen::Vector3d cog = Eigen::Vector3d::Zero();
+};
+
+/// Ballast water: the tanks and the water volume in each (m³, in the set's order). The water
+/// is re-levelled at every pose (its weight acts at the clipped centroid), so its free
+/// surfaces act in the equilibrium and the GZ curves by themselves.
+struct BallastLoad {
+  const TankSet* tanks = nullptr;  ///< null or empty: no ballast
+  Eigen::VectorXd volumes;
 };
 
 enum class EquilibriumStatus { kConverged, kSinks, kMaxIterations, kNoDescent };
@@ -35,7 +44,14 @@ struct EquilibriumResult {
   FloatingPose pose;
   int iterations = 0;
   HydrostaticProperties hydrostatics;
-  double gm_t = 0.0, gm_l = 0.0;  ///< KM − KG at the equilibrium, about E axes (m)
+  /// Metacentric heights with the tank water frozen at its centroid (m): KM − KG.
+  double gm_t_solid = 0.0, gm_l_solid = 0.0;
+  /// The tanks' free-surface correction GG_fs (m), and GM = GM_solid − GG_fs (m).
+  FreeSurfaceCorrection free_surface;
+  double gm_t = 0.0, gm_l = 0.0;
+  /// Total mass (kg) and centre of gravity (body, m) of the load and the water.
+  MassProperties total;
+  std::vector<TankState> tanks;  ///< the tanks at the equilibrium, in the set's order
 };
 
 /// Newton on (z_origin, heel, trim) for force and moment balance, started from the upright
@@ -44,7 +60,8 @@ struct EquilibriumResult {
 /// carries it across jumps of the waterplane (pontoon-deck immersion). Status kSinks when the
 /// whole hull cannot carry the mass.
 EquilibriumResult solve_equilibrium(const geometry::HullSections& sections,
-                                    const MassProperties& load, const EquilibriumOptions& options);
+                                    const MassProperties& load, const EquilibriumOptions& options,
+                                    const BallastLoad& ballast = {});
 
 /// One point of a GZ curve at an imposed heel.
 struct GzPoint {
@@ -60,6 +77,6 @@ struct GzPoint {
 /// equilibrium value. Continuation from heel to heel in the given order.
 std::vector<GzPoint> gz_curve(const geometry::HullSections& sections, const MassProperties& load,
                               const std::vector<double>& heels, bool free_trim,
-                              const EquilibriumOptions& options);
+                              const EquilibriumOptions& options, const BallastLoad& ballast = {});
 
 }  // namespace floatdock::hydrostatics
