@@ -3,6 +3,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+
 #include "bindings.hpp"
 #include "floatdock/core/errors.hpp"
 #include "floatdock/core/rotation.hpp"
@@ -11,6 +13,7 @@
 #include "floatdock/hydrostatics/curves.hpp"
 #include "floatdock/hydrostatics/equilibrium.hpp"
 #include "floatdock/hydrostatics/hull_hydrostatics.hpp"
+#include "floatdock/hydrostatics/tank.hpp"
 
 namespace py = pybind11;
 
@@ -61,12 +64,36 @@ HydrostaticProperties hydrostatics_at(const HullSections& sections, double draft
   return hydrostatics::hydrostatic_properties(sections, pose, workspace, rho, g);
 }
 
+// A Hull or a HullSections given from Python, as sections (a Hull is one slab).
+HullSections sections_of(const py::object& hull) {
+  if (py::isinstance<HullSections>(hull)) return hull.cast<HullSections>();
+  if (!py::isinstance<geometry::Hull>(hull)) {
+    throw InputError("hull: expected a floatdock.Hull or floatdock.HullSections, got " +
+                     std::string(py::str(py::type::of(hull).attr("__name__"))));
+  }
+  return geometry::build_hull_sections(hull.cast<const geometry::Hull&>(), {});
+}
+
+hydrostatics::BallastLoad ballast_of(const hydrostatics::TankSet* tanks,
+                                     const std::optional<Eigen::VectorXd>& volumes) {
+  hydrostatics::BallastLoad ballast;
+  if (tanks == nullptr) {
+    if (volumes && volumes->size() > 0) throw InputError("volumes: given without tanks");
+    return ballast;
+  }
+  if (!volumes) throw InputError("volumes: expected one water volume (m³) per tank");
+  ballast.tanks = tanks;
+  ballast.volumes = *volumes;
+  return ballast;
+}
+
 hydrostatics::MassProperties load_of(double mass, const Eigen::Vector3d& cog) {
   return hydrostatics::MassProperties{mass, cog};
 }
 
 py::dict gz_curve_arrays(const HullSections& sections, double mass, const Eigen::Vector3d& cog,
-                         const std::vector<double>& heels, bool free_trim, double rho, double g) {
+                         const std::vector<double>& heels, bool free_trim, double rho, double g,
+                         const hydrostatics::BallastLoad& ballast) {
   std::vector<double> heels_rad;
   heels_rad.reserve(heels.size());
   for (double heel : heels) {
@@ -77,7 +104,7 @@ py::dict gz_curve_arrays(const HullSections& sections, double mass, const Eigen:
   {
     py::gil_scoped_release release;
     curve = hydrostatics::gz_curve(sections, load_of(mass, cog), heels_rad, free_trim,
-                                   options_of(rho, g));
+                                   options_of(rho, g), ballast);
   }
   const auto n = static_cast<py::ssize_t>(curve.size());
   py::array_t<double> heel(n), gz(n), kn(n), draft(n), trim(n);
@@ -99,11 +126,6 @@ py::dict gz_curve_arrays(const HullSections& sections, double mass, const Eigen:
   out["trim"] = trim;
   out["converged"] = converged;
   return out;
-}
-
-HullSections sections_of(const py::object& hull) {
-  if (py::isinstance<HullSections>(hull)) return hull.cast<HullSections>();
-  return geometry::build_hull_sections(hull.cast<const geometry::Hull&>(), {});
 }
 
 // Curves of form as a dict of arrays, one entry per draught.
@@ -143,6 +165,108 @@ py::dict curves_of_form_arrays(const HullSections& sections, const std::vector<d
   out["tpc"] = column([&](H h) { return rho * h.waterplane_area / 100.0; });
   out["mctc"] = column([&](H h) { return rho * h.i_l / (100.0 * length); });
   return out;
+}
+
+void bind_tanks(py::module_& m) {
+  using hydrostatics::Tank;
+  using hydrostatics::TankSet;
+  using hydrostatics::TankState;
+  py::class_<Tank>(m, "Tank",
+                   "A closed ballast compartment in the body frame with a permeability (the "
+                   "fraction of its volume water can fill) and a water density.")
+      .def(py::init([](std::string name, const geometry::Hull& shape, double permeability,
+                       double density) {
+             return Tank(std::move(name), shape.mesh(), permeability, density);
+           }),
+           py::arg("name"), py::arg("shape"), py::kw_only(), py::arg("permeability"),
+           py::arg("density") = hydrostatics::kDefaultTankWaterDensity,
+           "A tank of the shape of a closed Hull mesh (body frame, m).")
+      .def_static("box", &hydrostatics::box_tank, py::arg("name"), py::arg("x_min"),
+                  py::arg("x_max"), py::arg("y_min"), py::arg("y_max"), py::arg("z_min"),
+                  py::arg("z_max"), py::kw_only(), py::arg("permeability"),
+                  py::arg("density") = hydrostatics::kDefaultTankWaterDensity,
+                  "A box tank (body frame bounds, m).")
+      .def_property_readonly("name", &Tank::name)
+      .def_property_readonly("permeability", &Tank::permeability)
+      .def_property_readonly("density", &Tank::density, "Water density (kg/m³).")
+      .def_property_readonly("capacity", &Tank::capacity, "μ × mesh volume (m³).")
+      .def_property_readonly("mesh_volume", &Tank::mesh_volume, "Moulded volume (m³).")
+      .def_property_readonly("centroid", &Tank::centroid, "Moulded centroid, body (m).")
+      .def_property_readonly("bounds", &Tank::bounds, "[[min], [max]] body (m).")
+      .def("__repr__", [](const Tank& t) {
+        return "<Tank '" + t.name() + "': capacity " + format_number(t.capacity()) + " m³>";
+      });
+
+  py::class_<TankSet>(m, "TankSet", "The ballast tanks of a body, in a fixed order.")
+      .def(py::init<std::vector<Tank>>(), py::arg("tanks"))
+      .def("__len__", &TankSet::size)
+      .def_property_readonly("names",
+                             [](const TankSet& set) {
+                               std::vector<std::string> names;
+                               for (const auto& t : set.tanks()) names.push_back(t.name());
+                               return names;
+                             })
+      .def_property_readonly("tanks", &TankSet::tanks)
+      .def_property_readonly("total_capacity", &TankSet::total_capacity, "(m³)")
+      .def("index_of", &TankSet::index_of, py::arg("name"))
+      .def(
+          "check_inside",
+          [](const TankSet& set, const geometry::Hull& hull) {
+            hydrostatics::check_tanks_inside_hull(set, hull);
+          },
+          py::arg("hull"), "InputError naming the first tank that is not inside `hull`.");
+
+  py::class_<TankState>(m, "TankState", "The water in one tank at one pose.")
+      .def_property_readonly("fill", [](const TankState& s) { return to_string(s.fill); },
+                             "'empty', 'partial' or 'full'.")
+      .def_readonly("level", &TankState::level, "Free surface height above the sea plane (m).")
+      .def_readonly("level_body", &TankState::level_body,
+                    "Sounding: body z of the free surface on the tank's sounding line (m).")
+      .def_readonly("volume", &TankState::volume, "(m³)")
+      .def_readonly("mass", &TankState::mass, "(kg)")
+      .def_readonly("centroid_body", &TankState::centroid_body, "Water centroid, body (m).")
+      .def_readonly("free_surface_area", &TankState::free_surface_area, "(m²)")
+      .def_readonly("i_t", &TankState::i_t, "Free-surface transverse second moment (m⁴).")
+      .def_readonly("i_l", &TankState::i_l, "Free-surface longitudinal second moment (m⁴).");
+
+  m.def(
+      "tank_states",
+      [](const TankSet& tanks, const Eigen::VectorXd& volumes, const py::object& hull,
+         double draft, double heel, double trim) {
+        require_finite("draft (m)", draft);
+        check_angle("heel", heel);
+        check_angle("trim", trim);
+        const auto sections = sections_of(hull);
+        const auto pose = hydrostatics::pose_from_draft(
+            sections.x_min + 0.5 * sections.length, draft, radians_from_degrees(heel),
+            radians_from_degrees(trim));
+        hydrostatics::TankSetWorkspace workspace(tanks);
+        hydrostatics::evaluate_tanks(tanks, pose, volumes, workspace);
+        return workspace.states;
+      },
+      py::arg("tanks"), py::arg("volumes"), py::kw_only(), py::arg("hull"), py::arg("draft"),
+      py::arg("heel") = 0.0, py::arg("trim") = 0.0,
+      "The water of each tank (volumes in m³) with the hull at a pose (draft at x = L/2, m; "
+      "heel, trim in degrees): a list of TankState.");
+
+  m.def(
+      "sounding_table",
+      [](const Tank& tank, int num_levels) {
+        const auto t = hydrostatics::sounding_table(tank, num_levels);
+        py::dict out;
+        out["level"] = t.level;
+        out["volume"] = t.volume;
+        out["lcg"] = t.lcg;
+        out["tcg"] = t.tcg;
+        out["vcg"] = t.vcg;
+        out["free_surface_area"] = t.free_surface_area;
+        out["i_t"] = t.i_t;
+        out["i_l"] = t.i_l;
+        return out;
+      },
+      py::arg("tank"), py::arg("num_levels") = 21,
+      "Upright calibration table of a tank: level (body z, m) ↔ volume (m³), with the water's "
+      "centroid and free surface at each of `num_levels` levels from bottom to top.");
 }
 
 }  // namespace
@@ -246,8 +370,26 @@ void bind_hydrostatics(py::module_& m) {
           "Trim (deg, + = bow down).")
       .def_readonly("hydrostatics", &EquilibriumResult::hydrostatics)
       .def_readonly("gm_t", &EquilibriumResult::gm_t,
-                    "Transverse metacentric height, solid masses only (m).")
-      .def_readonly("gm_l", &EquilibriumResult::gm_l, "Longitudinal metacentric height (m).")
+                    "Transverse metacentric height, free-surface corrected: GM_solid − GG_fs (m).")
+      .def_readonly("gm_l", &EquilibriumResult::gm_l,
+                    "Longitudinal metacentric height, free-surface corrected (m).")
+      .def_readonly("gm_t_solid", &EquilibriumResult::gm_t_solid,
+                    "Transverse GM with the tank water frozen at its centroid (m).")
+      .def_readonly("gm_l_solid", &EquilibriumResult::gm_l_solid,
+                    "Longitudinal GM with the tank water frozen (m).")
+      .def_property_readonly(
+          "free_surface_correction",
+          [](const EquilibriumResult& e) {
+            return py::make_tuple(e.free_surface.transverse, e.free_surface.longitudinal);
+          },
+          "(GG_fs transverse, GG_fs longitudinal) = Σ ρ_t μ_t i / (ρ ∇) (m).")
+      .def_property_readonly(
+          "total_mass", [](const EquilibriumResult& e) { return e.total.mass; },
+          "Load plus tank water (kg).")
+      .def_property_readonly(
+          "total_cog", [](const EquilibriumResult& e) { return e.total.cog; },
+          "Centre of gravity of load and water at the equilibrium, body (m).")
+      .def_readonly("tanks", &EquilibriumResult::tanks, "TankState of every tank.")
       .def("__repr__", [](const EquilibriumResult& e) {
         return "<EquilibriumResult " + std::string(to_string(e.status)) +
                ": draft=" + format_number(e.hydrostatics.draft_mid) +
@@ -256,51 +398,37 @@ void bind_hydrostatics(py::module_& m) {
       });
 
   auto equilibrium_doc =
-      "Free-floating equilibrium of the hull carrying `mass` (kg) with its centre of gravity "
-      "`cog` (body x, y, z, m). A hull that cannot carry the mass returns status 'sinks'.";
+      "Free-floating equilibrium of `hull` (a Hull or HullSections) carrying `mass` (kg) with "
+      "its centre of gravity `cog` (body x, y, z, m), and optionally ballast water: `tanks` (a "
+      "TankSet) with `volumes` (m³ per tank), re-levelled at every pose. A hull that cannot "
+      "carry the load returns status 'sinks'.";
   m.def(
       "equilibrium",
-      [](const HullSections& sections, double mass, const Eigen::Vector3d& cog, double rho,
-         double g) {
+      [](const py::object& hull, double mass, const Eigen::Vector3d& cog, double rho, double g,
+         const hydrostatics::TankSet* tanks, const std::optional<Eigen::VectorXd>& volumes) {
         const auto options = options_of(rho, g);
+        const auto ballast = ballast_of(tanks, volumes);
+        const auto sections = sections_of(hull);
         py::gil_scoped_release release;
-        return hydrostatics::solve_equilibrium(sections, load_of(mass, cog), options);
+        return hydrostatics::solve_equilibrium(sections, load_of(mass, cog), options, ballast);
       },
       py::arg("hull"), py::arg("mass"), py::arg("cog"), py::kw_only(), py::arg("rho") = 1025.0,
-      py::arg("g") = 9.80665, equilibrium_doc);
-  m.def(
-      "equilibrium",
-      [](const geometry::Hull& hull, double mass, const Eigen::Vector3d& cog, double rho,
-         double g) {
-        const auto options = options_of(rho, g);
-        py::gil_scoped_release release;
-        const auto sections = geometry::build_hull_sections(hull, {});
-        return hydrostatics::solve_equilibrium(sections, load_of(mass, cog), options);
-      },
-      py::arg("hull"), py::arg("mass"), py::arg("cog"), py::kw_only(), py::arg("rho") = 1025.0,
-      py::arg("g") = 9.80665, equilibrium_doc);
+      py::arg("g") = 9.80665, py::arg("tanks") = nullptr, py::arg("volumes") = py::none(),
+      equilibrium_doc);
 
-  auto gz_doc =
+  m.def(
+      "_gz_curve",
+      [](const py::object& hull, double mass, const Eigen::Vector3d& cog,
+         const std::vector<double>& heels, bool free_trim, double rho, double g,
+         const hydrostatics::TankSet* tanks, const std::optional<Eigen::VectorXd>& volumes) {
+        return gz_curve_arrays(sections_of(hull), mass, cog, heels, free_trim, rho, g,
+                               ballast_of(tanks, volumes));
+      },
+      py::arg("hull"), py::arg("mass"), py::arg("cog"), py::arg("heels"), py::kw_only(),
+      py::arg("free_trim") = true, py::arg("rho") = 1025.0, py::arg("g") = 9.80665,
+      py::arg("tanks") = nullptr, py::arg("volumes") = py::none(),
       "Righting levers at the given heels (deg): a dict of arrays 'heel' (deg), 'gz' (m), 'kn' "
-      "(m), 'draft' (m), 'trim' (deg), 'converged'. free_trim balances the pitch moment at each "
-      "heel; otherwise the trim is held at its upright equilibrium value.";
-  m.def(
-      "_gz_curve",
-      [](const HullSections& sections, double mass, const Eigen::Vector3d& cog,
-         const std::vector<double>& heels, bool free_trim, double rho, double g) {
-        return gz_curve_arrays(sections, mass, cog, heels, free_trim, rho, g);
-      },
-      py::arg("hull"), py::arg("mass"), py::arg("cog"), py::arg("heels"), py::kw_only(),
-      py::arg("free_trim") = true, py::arg("rho") = 1025.0, py::arg("g") = 9.80665, gz_doc);
-  m.def(
-      "_gz_curve",
-      [](const geometry::Hull& hull, double mass, const Eigen::Vector3d& cog,
-         const std::vector<double>& heels, bool free_trim, double rho, double g) {
-        const auto sections = geometry::build_hull_sections(hull, {});
-        return gz_curve_arrays(sections, mass, cog, heels, free_trim, rho, g);
-      },
-      py::arg("hull"), py::arg("mass"), py::arg("cog"), py::arg("heels"), py::kw_only(),
-      py::arg("free_trim") = true, py::arg("rho") = 1025.0, py::arg("g") = 9.80665, gz_doc);
+      "(m), 'draft' (m), 'trim' (deg), 'converged'.");
 
   m.def(
       "_curves_of_form",
@@ -330,6 +458,8 @@ void bind_hydrostatics(py::module_& m) {
       "Cross curves: KN (m) with free trim, shape (len(displacements), len(heels)); "
       "displacements in kg, heels in degrees, the centre of gravity on the keel at body x = "
       "lcg (m). NaN where there is no balance.");
+
+  bind_tanks(m);
 }
 
 }  // namespace floatdock::bindings

@@ -14,12 +14,17 @@ from floatdock._core import (
     HydrostaticProperties,
     InputError,
     MeshError,
+    Tank,
+    TankSet,
+    TankState,
     cross_curves,
     equilibrium,
     heel_trim_yaw_from_rotation,
     hull_bottom_height_map,
     hydrostatics,
     rotation_from_heel_trim_yaw,
+    sounding_table,
+    tank_states,
 )
 from floatdock._core import __version__ as _core_version
 from floatdock.stability import GzCurve, curves_of_form, gz_curve
@@ -36,6 +41,9 @@ __all__ = [
     "HydrostaticProperties",
     "InputError",
     "MeshError",
+    "Tank",
+    "TankSet",
+    "TankState",
     "__version__",
     "cross_curves",
     "curves_of_form",
@@ -45,4 +53,6 @@ __all__ = [
     "hull_bottom_height_map",
     "hydrostatics",
     "rotation_from_heel_trim_yaw",
+    "sounding_table",
+    "tank_states",
 ]

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Environment', 'EquilibriumResult', 'HeightMap', 'Hull', 'HullSections', 'HydrostaticProperties', 'InputError', 'MeshError', 'cross_curves', 'equilibrium', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hydrostatics', 'rotation_from_heel_trim_yaw']
+__all__: list[str] = ['Environment', 'EquilibriumResult', 'HeightMap', 'Hull', 'HullSections', 'HydrostaticProperties', 'InputError', 'MeshError', 'Tank', 'TankSet', 'TankState', 'cross_curves', 'equilibrium', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hydrostatics', 'rotation_from_heel_trim_yaw', 'sounding_table', 'tank_states']
 class InputError(ValueError):
     """
     Bad input: the message names the field, the value and what was expected.
@@ -277,14 +277,29 @@ class EquilibriumResult:
         Mark reading at x = L/2 (m).
         """
     @property
+    def free_surface_correction(self) -> tuple[float, float]:
+        """
+        (GG_fs transverse, GG_fs longitudinal) = Σ ρ_t μ_t i / (ρ ∇) (m).
+        """
+    @property
     def gm_l(self) -> float:
         """
-        Longitudinal metacentric height (m).
+        Longitudinal metacentric height, free-surface corrected (m).
+        """
+    @property
+    def gm_l_solid(self) -> float:
+        """
+        Longitudinal GM with the tank water frozen (m).
         """
     @property
     def gm_t(self) -> float:
         """
-        Transverse metacentric height, solid masses only (m).
+        Transverse metacentric height, free-surface corrected: GM_solid − GG_fs (m).
+        """
+    @property
+    def gm_t_solid(self) -> float:
+        """
+        Transverse GM with the tank water frozen at its centroid (m).
         """
     @property
     def heel(self) -> float:
@@ -306,37 +321,160 @@ class EquilibriumResult:
         'converged', 'sinks', 'max_iterations' or 'no_descent'.
         """
     @property
+    def tanks(self) -> list[...]:
+        """
+        TankState of every tank.
+        """
+    @property
+    def total_cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Centre of gravity of load and water at the equilibrium, body (m).
+        """
+    @property
+    def total_mass(self) -> float:
+        """
+        Load plus tank water (kg).
+        """
+    @property
     def trim(self) -> float:
         """
         Trim (deg, + = bow down).
+        """
+class Tank:
+    """
+    A closed ballast compartment in the body frame with a permeability (the fraction of its volume water can fill) and a water density.
+    """
+    @staticmethod
+    def box(name: str, x_min: typing.SupportsFloat | typing.SupportsIndex, x_max: typing.SupportsFloat | typing.SupportsIndex, y_min: typing.SupportsFloat | typing.SupportsIndex, y_max: typing.SupportsFloat | typing.SupportsIndex, z_min: typing.SupportsFloat | typing.SupportsIndex, z_max: typing.SupportsFloat | typing.SupportsIndex, *, permeability: typing.SupportsFloat | typing.SupportsIndex, density: typing.SupportsFloat | typing.SupportsIndex = 1025.0) -> Tank:
+        """
+        A box tank (body frame bounds, m).
+        """
+    def __init__(self, name: str, shape: Hull, *, permeability: typing.SupportsFloat | typing.SupportsIndex, density: typing.SupportsFloat | typing.SupportsIndex = 1025.0) -> None:
+        """
+        A tank of the shape of a closed Hull mesh (body frame, m).
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def bounds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 3]"]:
+        """
+        [[min], [max]] body (m).
+        """
+    @property
+    def capacity(self) -> float:
+        """
+        μ × mesh volume (m³).
+        """
+    @property
+    def centroid(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Moulded centroid, body (m).
+        """
+    @property
+    def density(self) -> float:
+        """
+        Water density (kg/m³).
+        """
+    @property
+    def mesh_volume(self) -> float:
+        """
+        Moulded volume (m³).
+        """
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def permeability(self) -> float:
+        ...
+class TankSet:
+    """
+    The ballast tanks of a body, in a fixed order.
+    """
+    def __init__(self, tanks: collections.abc.Sequence[Tank]) -> None:
+        ...
+    def __len__(self) -> int:
+        ...
+    def check_inside(self, hull: Hull) -> None:
+        """
+        InputError naming the first tank that is not inside `hull`.
+        """
+    def index_of(self, name: str) -> int:
+        ...
+    @property
+    def names(self) -> list[str]:
+        ...
+    @property
+    def tanks(self) -> list[Tank]:
+        ...
+    @property
+    def total_capacity(self) -> float:
+        """
+        (m³)
+        """
+class TankState:
+    """
+    The water in one tank at one pose.
+    """
+    @property
+    def centroid_body(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Water centroid, body (m).
+        """
+    @property
+    def fill(self) -> str:
+        """
+        'empty', 'partial' or 'full'.
+        """
+    @property
+    def free_surface_area(self) -> float:
+        """
+        (m²)
+        """
+    @property
+    def i_l(self) -> float:
+        """
+        Free-surface longitudinal second moment (m⁴).
+        """
+    @property
+    def i_t(self) -> float:
+        """
+        Free-surface transverse second moment (m⁴).
+        """
+    @property
+    def level(self) -> float:
+        """
+        Free surface height above the sea plane (m).
+        """
+    @property
+    def level_body(self) -> float:
+        """
+        Sounding: body z of the free surface on the tank's sounding line (m).
+        """
+    @property
+    def mass(self) -> float:
+        """
+        (kg)
+        """
+    @property
+    def volume(self) -> float:
+        """
+        (m³)
         """
 def _curves_of_form(hull: typing.Any, drafts: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> dict:
     """
     Upright hydrostatics at each draught (m) as a dict of arrays (SI units; tpc in kg/cm, mctc in kg·m/cm).
     """
-@typing.overload
-def _gz_curve(hull: HullSections, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], heels: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, free_trim: bool = True, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> dict:
+def _gz_curve(hull: typing.Any, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], heels: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, free_trim: bool = True, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665, tanks: ... = None, volumes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None) -> dict:
     """
-    Righting levers at the given heels (deg): a dict of arrays 'heel' (deg), 'gz' (m), 'kn' (m), 'draft' (m), 'trim' (deg), 'converged'. free_trim balances the pitch moment at each heel; otherwise the trim is held at its upright equilibrium value.
-    """
-@typing.overload
-def _gz_curve(hull: Hull, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], heels: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, free_trim: bool = True, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> dict:
-    """
-    Righting levers at the given heels (deg): a dict of arrays 'heel' (deg), 'gz' (m), 'kn' (m), 'draft' (m), 'trim' (deg), 'converged'. free_trim balances the pitch moment at each heel; otherwise the trim is held at its upright equilibrium value.
+    Righting levers at the given heels (deg): a dict of arrays 'heel' (deg), 'gz' (m), 'kn' (m), 'draft' (m), 'trim' (deg), 'converged'.
     """
 def cross_curves(hull: typing.Any, displacements: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], heels: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, lcg: typing.SupportsFloat | typing.SupportsIndex, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """
     Cross curves: KN (m) with free trim, shape (len(displacements), len(heels)); displacements in kg, heels in degrees, the centre of gravity on the keel at body x = lcg (m). NaN where there is no balance.
     """
-@typing.overload
-def equilibrium(hull: HullSections, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> EquilibriumResult:
+def equilibrium(hull: typing.Any, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665, tanks: ... = None, volumes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None) -> EquilibriumResult:
     """
-    Free-floating equilibrium of the hull carrying `mass` (kg) with its centre of gravity `cog` (body x, y, z, m). A hull that cannot carry the mass returns status 'sinks'.
-    """
-@typing.overload
-def equilibrium(hull: Hull, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> EquilibriumResult:
-    """
-    Free-floating equilibrium of the hull carrying `mass` (kg) with its centre of gravity `cog` (body x, y, z, m). A hull that cannot carry the mass returns status 'sinks'.
+    Free-floating equilibrium of `hull` (a Hull or HullSections) carrying `mass` (kg) with its centre of gravity `cog` (body x, y, z, m), and optionally ballast water: `tanks` (a TankSet) with `volumes` (m³ per tank), re-levelled at every pose. A hull that cannot carry the load returns status 'sinks'.
     """
 def heel_trim_yaw_from_rotation(rotation: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> tuple[float, float, float]:
     """
@@ -359,5 +497,13 @@ def hydrostatics(hull: HullSections, draft: typing.SupportsFloat | typing.Suppor
 def rotation_from_heel_trim_yaw(heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
     """
     Body-to-earth rotation R_WB = Rz(yaw) Ry(trim) Rx(heel), angles in degrees: heel positive = starboard down, trim positive = bow down. Returns a 3×3 array.
+    """
+def sounding_table(tank: Tank, num_levels: typing.SupportsInt | typing.SupportsIndex = 21) -> dict:
+    """
+    Upright calibration table of a tank: level (body z, m) ↔ volume (m³), with the water's centroid and free surface at each of `num_levels` levels from bottom to top.
+    """
+def tank_states(tanks: TankSet, volumes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], *, hull: typing.Any, draft: typing.SupportsFloat | typing.SupportsIndex, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> list[TankState]:
+    """
+    The water of each tank (volumes in m³) with the hull at a pose (draft at x = L/2, m; heel, trim in degrees): a list of TankState.
     """
 __version__: str = '0.1.0'

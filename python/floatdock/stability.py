@@ -42,16 +42,20 @@ def gz_curve(
     free_trim: bool = True,
     rho: float = 1025.0,
     g: float = 9.80665,
+    tanks: _core.TankSet | None = None,
+    volumes: Sequence[float] | None = None,
 ) -> GzCurve:
     """Righting levers at `heels` (deg) for `mass` (kg) at `cog` (body x, y, z, m).
 
     With ``free_trim`` the pitch moment is balanced at each heel; otherwise the trim stays at
     its upright equilibrium value. Heels are solved in the order given, each starting from the
-    previous solution.
+    previous solution. Ballast water in ``tanks`` (volumes in m³ per tank) is re-levelled at
+    every heel, so its free surfaces reduce GZ as they do in the dock.
     """
     arrays = _core._gz_curve(
         hull, float(mass), np.asarray(cog, dtype=float), [float(h) for h in heels],
-        free_trim=free_trim, rho=rho, g=g,
+        free_trim=free_trim, rho=rho, g=g, tanks=tanks,
+        volumes=None if volumes is None else np.asarray(volumes, dtype=float),
     )
     return GzCurve(**arrays)
 
