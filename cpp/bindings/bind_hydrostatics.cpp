@@ -272,6 +272,7 @@ void bind_tanks(py::module_& m) {
 }  // namespace
 
 void bind_hydrostatics(py::module_& m) {
+  bind_tanks(m);  // first: the functions below take and return tank types
   py::class_<HullSections>(m, "HullSections",
                            "A hull split into closed slabs between stations (body x, m), for "
                            "sectional buoyancy and deflected hydrostatics.")
@@ -459,7 +460,6 @@ void bind_hydrostatics(py::module_& m) {
       "displacements in kg, heels in degrees, the centre of gravity on the keel at body x = "
       "lcg (m). NaN where there is no balance.");
 
-  bind_tanks(m);
 }
 
 }  // namespace floatdock::bindings

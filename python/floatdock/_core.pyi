@@ -138,6 +138,126 @@ class HeightMap:
         """
         Bottom heights (m), shape (len(x), len(y)).
         """
+class Tank:
+    """
+    A closed ballast compartment in the body frame with a permeability (the fraction of its volume water can fill) and a water density.
+    """
+    @staticmethod
+    def box(name: str, x_min: typing.SupportsFloat | typing.SupportsIndex, x_max: typing.SupportsFloat | typing.SupportsIndex, y_min: typing.SupportsFloat | typing.SupportsIndex, y_max: typing.SupportsFloat | typing.SupportsIndex, z_min: typing.SupportsFloat | typing.SupportsIndex, z_max: typing.SupportsFloat | typing.SupportsIndex, *, permeability: typing.SupportsFloat | typing.SupportsIndex, density: typing.SupportsFloat | typing.SupportsIndex = 1025.0) -> Tank:
+        """
+        A box tank (body frame bounds, m).
+        """
+    def __init__(self, name: str, shape: Hull, *, permeability: typing.SupportsFloat | typing.SupportsIndex, density: typing.SupportsFloat | typing.SupportsIndex = 1025.0) -> None:
+        """
+        A tank of the shape of a closed Hull mesh (body frame, m).
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def bounds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 3]"]:
+        """
+        [[min], [max]] body (m).
+        """
+    @property
+    def capacity(self) -> float:
+        """
+        μ × mesh volume (m³).
+        """
+    @property
+    def centroid(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Moulded centroid, body (m).
+        """
+    @property
+    def density(self) -> float:
+        """
+        Water density (kg/m³).
+        """
+    @property
+    def mesh_volume(self) -> float:
+        """
+        Moulded volume (m³).
+        """
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def permeability(self) -> float:
+        ...
+class TankSet:
+    """
+    The ballast tanks of a body, in a fixed order.
+    """
+    def __init__(self, tanks: collections.abc.Sequence[Tank]) -> None:
+        ...
+    def __len__(self) -> int:
+        ...
+    def check_inside(self, hull: Hull) -> None:
+        """
+        InputError naming the first tank that is not inside `hull`.
+        """
+    def index_of(self, name: str) -> int:
+        ...
+    @property
+    def names(self) -> list[str]:
+        ...
+    @property
+    def tanks(self) -> list[Tank]:
+        ...
+    @property
+    def total_capacity(self) -> float:
+        """
+        (m³)
+        """
+class TankState:
+    """
+    The water in one tank at one pose.
+    """
+    @property
+    def centroid_body(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Water centroid, body (m).
+        """
+    @property
+    def fill(self) -> str:
+        """
+        'empty', 'partial' or 'full'.
+        """
+    @property
+    def free_surface_area(self) -> float:
+        """
+        (m²)
+        """
+    @property
+    def i_l(self) -> float:
+        """
+        Free-surface longitudinal second moment (m⁴).
+        """
+    @property
+    def i_t(self) -> float:
+        """
+        Free-surface transverse second moment (m⁴).
+        """
+    @property
+    def level(self) -> float:
+        """
+        Free surface height above the sea plane (m).
+        """
+    @property
+    def level_body(self) -> float:
+        """
+        Sounding: body z of the free surface on the tank's sounding line (m).
+        """
+    @property
+    def mass(self) -> float:
+        """
+        (kg)
+        """
+    @property
+    def volume(self) -> float:
+        """
+        (m³)
+        """
 class HullSections:
     """
     A hull split into closed slabs between stations (body x, m), for sectional buoyancy and deflected hydrostatics.
@@ -321,7 +441,7 @@ class EquilibriumResult:
         'converged', 'sinks', 'max_iterations' or 'no_descent'.
         """
     @property
-    def tanks(self) -> list[...]:
+    def tanks(self) -> list[TankState]:
         """
         TankState of every tank.
         """
@@ -340,131 +460,11 @@ class EquilibriumResult:
         """
         Trim (deg, + = bow down).
         """
-class Tank:
-    """
-    A closed ballast compartment in the body frame with a permeability (the fraction of its volume water can fill) and a water density.
-    """
-    @staticmethod
-    def box(name: str, x_min: typing.SupportsFloat | typing.SupportsIndex, x_max: typing.SupportsFloat | typing.SupportsIndex, y_min: typing.SupportsFloat | typing.SupportsIndex, y_max: typing.SupportsFloat | typing.SupportsIndex, z_min: typing.SupportsFloat | typing.SupportsIndex, z_max: typing.SupportsFloat | typing.SupportsIndex, *, permeability: typing.SupportsFloat | typing.SupportsIndex, density: typing.SupportsFloat | typing.SupportsIndex = 1025.0) -> Tank:
-        """
-        A box tank (body frame bounds, m).
-        """
-    def __init__(self, name: str, shape: Hull, *, permeability: typing.SupportsFloat | typing.SupportsIndex, density: typing.SupportsFloat | typing.SupportsIndex = 1025.0) -> None:
-        """
-        A tank of the shape of a closed Hull mesh (body frame, m).
-        """
-    def __repr__(self) -> str:
-        ...
-    @property
-    def bounds(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 3]"]:
-        """
-        [[min], [max]] body (m).
-        """
-    @property
-    def capacity(self) -> float:
-        """
-        μ × mesh volume (m³).
-        """
-    @property
-    def centroid(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        Moulded centroid, body (m).
-        """
-    @property
-    def density(self) -> float:
-        """
-        Water density (kg/m³).
-        """
-    @property
-    def mesh_volume(self) -> float:
-        """
-        Moulded volume (m³).
-        """
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def permeability(self) -> float:
-        ...
-class TankSet:
-    """
-    The ballast tanks of a body, in a fixed order.
-    """
-    def __init__(self, tanks: collections.abc.Sequence[Tank]) -> None:
-        ...
-    def __len__(self) -> int:
-        ...
-    def check_inside(self, hull: Hull) -> None:
-        """
-        InputError naming the first tank that is not inside `hull`.
-        """
-    def index_of(self, name: str) -> int:
-        ...
-    @property
-    def names(self) -> list[str]:
-        ...
-    @property
-    def tanks(self) -> list[Tank]:
-        ...
-    @property
-    def total_capacity(self) -> float:
-        """
-        (m³)
-        """
-class TankState:
-    """
-    The water in one tank at one pose.
-    """
-    @property
-    def centroid_body(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        Water centroid, body (m).
-        """
-    @property
-    def fill(self) -> str:
-        """
-        'empty', 'partial' or 'full'.
-        """
-    @property
-    def free_surface_area(self) -> float:
-        """
-        (m²)
-        """
-    @property
-    def i_l(self) -> float:
-        """
-        Free-surface longitudinal second moment (m⁴).
-        """
-    @property
-    def i_t(self) -> float:
-        """
-        Free-surface transverse second moment (m⁴).
-        """
-    @property
-    def level(self) -> float:
-        """
-        Free surface height above the sea plane (m).
-        """
-    @property
-    def level_body(self) -> float:
-        """
-        Sounding: body z of the free surface on the tank's sounding line (m).
-        """
-    @property
-    def mass(self) -> float:
-        """
-        (kg)
-        """
-    @property
-    def volume(self) -> float:
-        """
-        (m³)
-        """
 def _curves_of_form(hull: typing.Any, drafts: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> dict:
     """
     Upright hydrostatics at each draught (m) as a dict of arrays (SI units; tpc in kg/cm, mctc in kg·m/cm).
     """
-def _gz_curve(hull: typing.Any, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], heels: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, free_trim: bool = True, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665, tanks: ... = None, volumes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None) -> dict:
+def _gz_curve(hull: typing.Any, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], heels: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, free_trim: bool = True, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665, tanks: TankSet = None, volumes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None) -> dict:
     """
     Righting levers at the given heels (deg): a dict of arrays 'heel' (deg), 'gz' (m), 'kn' (m), 'draft' (m), 'trim' (deg), 'converged'.
     """
@@ -472,7 +472,7 @@ def cross_curves(hull: typing.Any, displacements: collections.abc.Sequence[typin
     """
     Cross curves: KN (m) with free trim, shape (len(displacements), len(heels)); displacements in kg, heels in degrees, the centre of gravity on the keel at body x = lcg (m). NaN where there is no balance.
     """
-def equilibrium(hull: typing.Any, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665, tanks: ... = None, volumes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None) -> EquilibriumResult:
+def equilibrium(hull: typing.Any, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665, tanks: TankSet = None, volumes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None) -> EquilibriumResult:
     """
     Free-floating equilibrium of `hull` (a Hull or HullSections) carrying `mass` (kg) with its centre of gravity `cog` (body x, y, z, m), and optionally ballast water: `tanks` (a TankSet) with `volumes` (m³ per tank), re-levelled at every pose. A hull that cannot carry the load returns status 'sinks'.
     """
