@@ -7,7 +7,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/clip.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -125,23 +125,21 @@ bool triangulate(const PolygonSoup& soup, TriangleMesh& mesh) {
   return true;
 }
 
-bool clip_to_x_range(const TriangleMesh& mesh, double x_min, double x_max, TriangleMesh& out) {
+bool triangulate_polyline(const std::vector<Eigen::Vector3d>& polyline,
+                          std::vector<std::array<int, 3>>& triangles) {
+  std::vector<Point> points;
+  points.reserve(polyline.size());
+  for (const auto& p : polyline) points.emplace_back(p.x(), p.y(), p.z());
+  std::vector<CGAL::Triple<int, int, int>> patch;
   try {
-    SurfaceMesh sm = to_surface_mesh(mesh);
-    // PMP::clip keeps the negative side of the plane a x + b y + c z + d = 0.
-    if (std::isfinite(x_max)) {
-      PMP::clip(sm, Kernel::Plane_3(1.0, 0.0, 0.0, -x_max), CGAL::parameters::clip_volume(true));
-    }
-    if (std::isfinite(x_min)) {
-      PMP::clip(sm, Kernel::Plane_3(-1.0, 0.0, 0.0, x_min), CGAL::parameters::clip_volume(true));
-    }
-    sm.collect_garbage();
-    if (sm.is_empty() || !CGAL::is_triangle_mesh(sm)) return false;
-    from_surface_mesh(sm, out);
-    return true;
+    PMP::triangulate_hole_polyline(points, std::back_inserter(patch));
   } catch (const std::exception&) {
     return false;
   }
+  if (patch.size() + 2 != points.size()) return false;  // a polygon of n sides: n − 2 triangles
+  triangles.clear();
+  for (const auto& t : patch) triangles.push_back({t.first, t.second, t.third});
+  return true;
 }
 
 std::vector<std::pair<int, int>> self_intersecting_triangles(const TriangleMesh& mesh,

@@ -2,6 +2,7 @@
 // Internal interface of the CGAL adapter (cgal_adapter.cpp is the only file that includes CGAL).
 // Plain floatdock/Eigen types only, so that nothing else compiles CGAL's headers.
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -31,10 +32,11 @@ bool triangulate(const PolygonSoup& soup, TriangleMesh& mesh);
 std::vector<std::pair<int, int>> self_intersecting_triangles(const TriangleMesh& mesh,
                                                              std::size_t max_pairs);
 
-/// The part of a closed mesh with x_min ≤ x ≤ x_max, closed by planar caps (PMP::clip with
-/// clip_volume). An infinite bound means no cut on that side. False if CGAL fails or the result
-/// is empty.
-bool clip_to_x_range(const TriangleMesh& mesh, double x_min, double x_max, TriangleMesh& out);
+/// Triangulates the closed polyline (a hole's boundary, here a planar section of a hull) with
+/// PMP::triangulate_hole_polyline: triangles as index triples into `polyline`. False if CGAL
+/// finds no triangulation.
+bool triangulate_polyline(const std::vector<Eigen::Vector3d>& polyline,
+                          std::vector<std::array<int, 3>>& triangles);
 
 /// For each plan point (x, y), the lowest z at which the vertical line through it meets the
 /// mesh (AABB tree, ray shot upwards from below the mesh); NaN where it misses.

@@ -47,7 +47,10 @@ Eigen::Vector3d ClippedIntegrals::centroid() const {
 
 void accumulate_below_plane(const geometry::VertexArray& vertices,
                             const geometry::TriangleArray& triangles, double plane_z,
-                            ClippedIntegrals& sums) {
+                            ClippedIntegrals& out) {
+  // Accumulate in a local so that the sums can live in registers (the output could alias
+  // the vertex data as far as the compiler knows).
+  ClippedIntegrals sums;
   const Eigen::Vector3d origin(0.0, 0.0, plane_z);
   for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
     int index[3];
@@ -88,6 +91,7 @@ void accumulate_below_plane(const geometry::VertexArray& vertices,
     // runs the other way.
     add_section_edge(entry_point, exit_point, sums);
   }
+  out += sums;
 }
 
 Eigen::Matrix<double, 3, 6> clipped_region_derivative(const ClippedIntegrals& s,

@@ -209,16 +209,19 @@ NewtonOutcome newton(BalanceProblem& problem, FloatingPose start, const bool act
   return out;
 }
 
-// Upright z_origin at which the hull displaces V_t; false if even the whole hull cannot.
-bool upright_origin_height(BalanceProblem& problem, double& z_origin) {
+// The z_origin at which the hull, at the heel and trim of `pose`, displaces the target volume
+// (safeguarded Newton on a bracket from "deck awash" to "keel dry"); false if even the whole
+// hull cannot. The bracket makes every start robust, whatever the previous state was.
+bool origin_height_for_volume(BalanceProblem& problem, FloatingPose& pose) {
   const auto& sections = problem.sections();
-  double z_min = INFINITY, z_max = -INFINITY;
+  const Eigen::Matrix3d R = rotation_of(pose);
+  double z_min = INFINITY, z_max = -INFINITY;  // E heights of the hull relative to its origin
   for (const auto& slab : sections.slabs) {
-    z_min = std::min(z_min, slab.vertices.col(2).minCoeff());
-    z_max = std::max(z_max, slab.vertices.col(2).maxCoeff());
+    const Eigen::VectorXd z = slab.vertices * R.row(2).transpose();
+    z_min = std::min(z_min, z.minCoeff());
+    z_max = std::max(z_max, z.maxCoeff());
   }
   const double V_t = problem.target_volume();
-  FloatingPose pose;
   pose.z_origin = -z_max;
   problem.evaluate(pose);
   if (problem.workspace().total.volume < V_t * (1.0 - 1e-12)) return false;
@@ -230,7 +233,7 @@ bool upright_origin_height(BalanceProblem& problem, double& z_origin) {
   };
   const auto root = solve_monotone_root(f, -z_max, -z_min, 1e-13 * (z_max - z_min + 1.0),
                                         1e-13 * V_t);
-  z_origin = root.x;
+  pose.z_origin = root.x;
   return true;
 }
 
@@ -285,15 +288,15 @@ EquilibriumResult solve_equilibrium(const geometry::HullSections& sections,
   validate(load, options, ballast);
   BalanceProblem problem(sections, load, options, ballast);
   EquilibriumResult result;
-  double z0 = 0.0;
-  if (!upright_origin_height(problem, z0)) {
+  FloatingPose start;
+  if (!origin_height_for_volume(problem, start)) {
     result.status = EquilibriumStatus::kSinks;
     result.message = "the fully submerged hull displaces less than the mass of " +
                      format_number(problem.target_volume() * options.rho) + " kg";
     return result;
   }
   const bool all[3] = {true, true, true};
-  const NewtonOutcome out = newton(problem, FloatingPose{z0, 0.0, 0.0}, all);
+  const NewtonOutcome out = newton(problem, start, all);
   result.status = out.status;
   result.pose = out.pose;
   result.iterations = out.iterations;
@@ -338,6 +341,12 @@ std::vector<GzPoint> gz_curve(const geometry::HullSections& sections, const Mass
   const bool active[3] = {true, false, free_trim};
   for (double heel : heels) {
     pose.heel = heel;
+    // Continuation in trim only: the height comes from the volume at this heel, so a jump
+    // from a steep heel back to a small one cannot start with the hull dry or sunk.
+    if (!origin_height_for_volume(problem, pose)) {
+      curve.push_back(GzPoint{heel, NAN, NAN, NAN, NAN, false});
+      continue;
+    }
     const NewtonOutcome out = newton(problem, pose, active);
     problem.evaluate(out.pose);  // tank water re-levelled at this heel
     const ClippedIntegrals& s = problem.workspace().total;

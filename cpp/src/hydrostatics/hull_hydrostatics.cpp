@@ -14,7 +14,6 @@ void evaluate_hull(const geometry::HullSections& sections, const FloatingPose& p
                    const Eigen::Ref<const Eigen::VectorXd>& station_offsets,
                    HullWorkspace& ws) {
   const Eigen::Matrix3d R = rotation_of(pose);
-  const Eigen::RowVector3d t(0.0, 0.0, pose.z_origin);
   const bool deflected = station_offsets.size() > 0;
   if (deflected && station_offsets.size() != static_cast<Eigen::Index>(sections.stations.size())) {
     throw InputError("station offsets: " + std::to_string(station_offsets.size()) +
@@ -24,20 +23,18 @@ void evaluate_hull(const geometry::HullSections& sections, const FloatingPose& p
   for (std::size_t k = 0; k < sections.slabs.size(); ++k) {
     const auto& V_B = sections.slabs[k].vertices;
     auto& V_E = ws.vertices_E[k];
-    if (!deflected) {
-      V_E.noalias() = V_B * R.transpose();
-    } else {
+    // Per-vertex fixed-size products: for a few hundred rows this beats a dynamic GEMM.
+    const Eigen::Vector3d t_E(0.0, 0.0, pose.z_origin);
+    const double x0 = sections.stations[k], x1 = sections.stations[k + 1];
+    const double w0 = deflected ? station_offsets[k] : 0.0;
+    const double dw = deflected ? (station_offsets[k + 1] - w0) / (x1 - x0) : 0.0;
+    for (Eigen::Index i = 0; i < V_B.rows(); ++i) {
+      Eigen::Vector3d p = V_B.row(i).transpose();
       // Linear deflection between the slab's stations: an affine map, so planar faces stay
       // planar and neighbouring slabs stay watertight at their common station.
-      const double x0 = sections.stations[k], x1 = sections.stations[k + 1];
-      const double w0 = station_offsets[k], w1 = station_offsets[k + 1];
-      for (Eigen::Index i = 0; i < V_B.rows(); ++i) {
-        Eigen::RowVector3d p = V_B.row(i);
-        p.z() += w0 + (w1 - w0) * (p.x() - x0) / (x1 - x0);
-        V_E.row(i).noalias() = p * R.transpose();
-      }
+      if (deflected) p.z() += w0 + dw * (p.x() - x0);
+      V_E.row(i).noalias() = (R * p + t_E).transpose();
     }
-    V_E.rowwise() += t;
     ws.slab[k].reset();
     accumulate_below_plane(V_E, sections.slabs[k].triangles, 0.0, ws.slab[k]);
     ws.total += ws.slab[k];
