@@ -11,6 +11,7 @@
 #include "floatdock/geometry/hull.hpp"
 #include "floatdock/geometry/hull_sections.hpp"
 #include "floatdock/hydrostatics/curves.hpp"
+#include "floatdock/hydrostatics/dock_criteria.hpp"
 #include "floatdock/hydrostatics/equilibrium.hpp"
 #include "floatdock/hydrostatics/hull_hydrostatics.hpp"
 #include "floatdock/hydrostatics/tank.hpp"
@@ -269,9 +270,118 @@ void bind_tanks(py::module_& m) {
       "centroid and free surface at each of `num_levels` levels from bottom to top.");
 }
 
+hydrostatics::DockCondition condition_of(const std::string& name) {
+  using hydrostatics::DockCondition;
+  for (auto c : {DockCondition::kMaximumSubmergence, DockCondition::kBlocksJustImmersed,
+                 DockCondition::kWorking}) {
+    if (name == to_string(c)) return c;
+  }
+  throw InputError("condition: '" + name +
+                   "'; expected 'maximum_submergence', 'blocks_just_immersed' or 'working'");
+}
+
+void bind_dock_criteria(py::module_& m) {
+  using hydrostatics::CriterionResult;
+  using hydrostatics::DockConditionState;
+  using hydrostatics::DockDecks;
+  using hydrostatics::DockRuleLimits;
+  py::class_<DockDecks>(m, "DockDecks",
+                        "The decks of a U-section dock (body frame, m): pontoon deck at "
+                        "pontoon_depth over the full breadth, wing walls of wall_width with the "
+                        "top deck at top_deck.")
+      .def(py::init([](double length, double breadth, double pontoon_depth, double wall_width,
+                       double top_deck) {
+             require_positive("length (m)", length);
+             require_positive("breadth (m)", breadth);
+             require_positive("pontoon_depth (m)", pontoon_depth);
+             require_positive("wall_width (m)", wall_width);
+             require_positive("top_deck (m)", top_deck);
+             return DockDecks{length, breadth, pontoon_depth, wall_width, top_deck};
+           }),
+           py::arg("length"), py::arg("breadth"), py::arg("pontoon_depth"),
+           py::arg("wall_width"), py::arg("top_deck"))
+      .def_readonly("length", &DockDecks::length)
+      .def_readonly("breadth", &DockDecks::breadth)
+      .def_readonly("pontoon_depth", &DockDecks::pontoon_depth)
+      .def_readonly("wall_width", &DockDecks::wall_width)
+      .def_readonly("top_deck", &DockDecks::top_deck);
+
+  py::class_<DockRuleLimits>(m, "DockRuleLimits", "Class-rule limits (m), PHYSICS.md §8.")
+      .def(py::init([](double min_gm, double top, double cl, double wing) {
+             return DockRuleLimits{min_gm, top, cl, wing};
+           }),
+           py::kw_only(), py::arg("min_gm") = 1.0, py::arg("min_top_deck_freeboard") = 1.0,
+           py::arg("min_pontoon_freeboard_centreline") = 0.300,
+           py::arg("min_pontoon_freeboard_wing") = 0.075)
+      .def_readonly("min_gm", &DockRuleLimits::min_gm)
+      .def_readonly("min_top_deck_freeboard", &DockRuleLimits::min_top_deck_freeboard)
+      .def_readonly("min_pontoon_freeboard_centreline",
+                    &DockRuleLimits::min_pontoon_freeboard_centreline)
+      .def_readonly("min_pontoon_freeboard_wing", &DockRuleLimits::min_pontoon_freeboard_wing);
+
+  py::class_<CriterionResult>(m, "CriterionResult", "One rule check: value ≥ limit passes.")
+      .def_readonly("name", &CriterionResult::name)
+      .def_property_readonly("condition",
+                             [](const CriterionResult& c) { return to_string(c.condition); })
+      .def_readonly("value", &CriterionResult::value, "(m)")
+      .def_readonly("limit", &CriterionResult::limit, "(m)")
+      .def_readonly("margin", &CriterionResult::margin, "value − limit (m)")
+      .def_readonly("passed", &CriterionResult::pass)
+      .def("__repr__", [](const CriterionResult& c) {
+        return "<CriterionResult " + c.name + " (" + to_string(c.condition) + "): " +
+               format_number(c.value) + " m vs " + format_number(c.limit) + " m, " +
+               (c.pass ? "pass" : "FAIL") + ">";
+      });
+
+  auto pose_of = [](const DockDecks& decks, double draft, double heel, double trim) {
+    require_finite("draft (m)", draft);
+    check_angle("heel", heel);
+    check_angle("trim", trim);
+    return hydrostatics::pose_from_draft(0.5 * decks.length, draft, radians_from_degrees(heel),
+                                         radians_from_degrees(trim));
+  };
+  m.def(
+      "dock_freeboards",
+      [pose_of](const DockDecks& decks, double draft, double heel, double trim) {
+        const auto f = hydrostatics::dock_freeboards(decks, pose_of(decks, draft, heel, trim));
+        py::dict out;
+        out["pontoon_centreline"] = f.pontoon_centreline;
+        out["pontoon_wing"] = f.pontoon_wing;
+        out["top_deck"] = f.top_deck;
+        return out;
+      },
+      py::arg("decks"), py::arg("draft"), py::arg("heel") = 0.0, py::arg("trim") = 0.0,
+      "Least freeboards (m) of the pontoon deck on the centreline and at the wing walls and of "
+      "the top deck, at mid-ship draught `draft` (m), heel and trim (deg).");
+  m.def(
+      "check_dock_criteria",
+      [pose_of](const DockDecks& decks, const std::vector<py::dict>& conditions,
+                const DockRuleLimits& limits) {
+        std::vector<DockConditionState> states;
+        for (const auto& c : conditions) {
+          DockConditionState s;
+          s.condition = condition_of(c["condition"].cast<std::string>());
+          s.gm_t = c["gm_t"].cast<double>();
+          s.gm_l = c["gm_l"].cast<double>();
+          s.pose = pose_of(decks, c["draft"].cast<double>(),
+                           c.contains("heel") ? c["heel"].cast<double>() : 0.0,
+                           c.contains("trim") ? c["trim"].cast<double>() : 0.0);
+          states.push_back(s);
+        }
+        return hydrostatics::check_dock_criteria(decks, states, limits);
+      },
+      py::arg("decks"), py::arg("conditions"),
+      py::arg_v("limits", DockRuleLimits{}, "DockRuleLimits()"),
+      "Class-rule checks (PHYSICS.md §8). `conditions`: dicts with 'condition' "
+      "('maximum_submergence', 'blocks_just_immersed' or 'working'), 'gm_t', 'gm_l' "
+      "(free-surface corrected, m), 'draft' (m) and optionally 'heel', 'trim' (deg). Returns "
+      "a list of CriterionResult.");
+}
+
 }  // namespace
 
 void bind_hydrostatics(py::module_& m) {
+  bind_dock_criteria(m);
   bind_tanks(m);  // first: the functions below take and return tank types
   py::class_<HullSections>(m, "HullSections",
                            "A hull split into closed slabs between stations (body x, m), for "

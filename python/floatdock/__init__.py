@@ -6,6 +6,9 @@ y to port, z up from the keel. See ``docs/notation.md`` for the naming of frames
 """
 
 from floatdock._core import (
+    CriterionResult,
+    DockDecks,
+    DockRuleLimits,
     Environment,
     EquilibriumResult,
     HeightMap,
@@ -17,7 +20,9 @@ from floatdock._core import (
     Tank,
     TankSet,
     TankState,
+    check_dock_criteria,
     cross_curves,
+    dock_freeboards,
     equilibrium,
     heel_trim_yaw_from_rotation,
     hull_bottom_height_map,
@@ -27,11 +32,15 @@ from floatdock._core import (
     tank_states,
 )
 from floatdock._core import __version__ as _core_version
+from floatdock.io import load_dock, load_model, load_vessel
 from floatdock.stability import GzCurve, curves_of_form, gz_curve
 
 __version__: str = _core_version
 
 __all__ = [
+    "CriterionResult",
+    "DockDecks",
+    "DockRuleLimits",
     "Environment",
     "EquilibriumResult",
     "GzCurve",
@@ -45,13 +54,18 @@ __all__ = [
     "TankSet",
     "TankState",
     "__version__",
+    "check_dock_criteria",
     "cross_curves",
     "curves_of_form",
+    "dock_freeboards",
     "equilibrium",
     "gz_curve",
     "heel_trim_yaw_from_rotation",
     "hull_bottom_height_map",
     "hydrostatics",
+    "load_dock",
+    "load_model",
+    "load_vessel",
     "rotation_from_heel_trim_yaw",
     "sounding_table",
     "tank_states",

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['Environment', 'EquilibriumResult', 'HeightMap', 'Hull', 'HullSections', 'HydrostaticProperties', 'InputError', 'MeshError', 'Tank', 'TankSet', 'TankState', 'cross_curves', 'equilibrium', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hydrostatics', 'rotation_from_heel_trim_yaw', 'sounding_table', 'tank_states']
+__all__: list[str] = ['CriterionResult', 'DockDecks', 'DockRuleLimits', 'Environment', 'EquilibriumResult', 'HeightMap', 'Hull', 'HullSections', 'HydrostaticProperties', 'InputError', 'MeshError', 'Tank', 'TankSet', 'TankState', 'check_dock_criteria', 'cross_curves', 'dock_freeboards', 'equilibrium', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hydrostatics', 'rotation_from_heel_trim_yaw', 'sounding_table', 'tank_states']
 class InputError(ValueError):
     """
     Bad input: the message names the field, the value and what was expected.
@@ -137,6 +137,75 @@ class HeightMap:
     def z_bottom(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Bottom heights (m), shape (len(x), len(y)).
+        """
+class DockDecks:
+    """
+    The decks of a U-section dock (body frame, m): pontoon deck at pontoon_depth over the full breadth, wing walls of wall_width with the top deck at top_deck.
+    """
+    def __init__(self, length: typing.SupportsFloat | typing.SupportsIndex, breadth: typing.SupportsFloat | typing.SupportsIndex, pontoon_depth: typing.SupportsFloat | typing.SupportsIndex, wall_width: typing.SupportsFloat | typing.SupportsIndex, top_deck: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def breadth(self) -> float:
+        ...
+    @property
+    def length(self) -> float:
+        ...
+    @property
+    def pontoon_depth(self) -> float:
+        ...
+    @property
+    def top_deck(self) -> float:
+        ...
+    @property
+    def wall_width(self) -> float:
+        ...
+class DockRuleLimits:
+    """
+    Class-rule limits (m), PHYSICS.md §8.
+    """
+    def __init__(self, *, min_gm: typing.SupportsFloat | typing.SupportsIndex = 1.0, min_top_deck_freeboard: typing.SupportsFloat | typing.SupportsIndex = 1.0, min_pontoon_freeboard_centreline: typing.SupportsFloat | typing.SupportsIndex = 0.3, min_pontoon_freeboard_wing: typing.SupportsFloat | typing.SupportsIndex = 0.075) -> None:
+        ...
+    @property
+    def min_gm(self) -> float:
+        ...
+    @property
+    def min_pontoon_freeboard_centreline(self) -> float:
+        ...
+    @property
+    def min_pontoon_freeboard_wing(self) -> float:
+        ...
+    @property
+    def min_top_deck_freeboard(self) -> float:
+        ...
+class CriterionResult:
+    """
+    One rule check: value ≥ limit passes.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def condition(self) -> str:
+        ...
+    @property
+    def limit(self) -> float:
+        """
+        (m)
+        """
+    @property
+    def margin(self) -> float:
+        """
+        value − limit (m)
+        """
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def passed(self) -> bool:
+        ...
+    @property
+    def value(self) -> float:
+        """
+        (m)
         """
 class Tank:
     """
@@ -468,9 +537,17 @@ def _gz_curve(hull: typing.Any, mass: typing.SupportsFloat | typing.SupportsInde
     """
     Righting levers at the given heels (deg): a dict of arrays 'heel' (deg), 'gz' (m), 'kn' (m), 'draft' (m), 'trim' (deg), 'converged'.
     """
+def check_dock_criteria(decks: DockDecks, conditions: collections.abc.Sequence[dict], limits: DockRuleLimits = ...) -> list[CriterionResult]:
+    """
+    Class-rule checks (PHYSICS.md §8). `conditions`: dicts with 'condition' ('maximum_submergence', 'blocks_just_immersed' or 'working'), 'gm_t', 'gm_l' (free-surface corrected, m), 'draft' (m) and optionally 'heel', 'trim' (deg). Returns a list of CriterionResult.
+    """
 def cross_curves(hull: typing.Any, displacements: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], heels: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, lcg: typing.SupportsFloat | typing.SupportsIndex, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """
     Cross curves: KN (m) with free trim, shape (len(displacements), len(heels)); displacements in kg, heels in degrees, the centre of gravity on the keel at body x = lcg (m). NaN where there is no balance.
+    """
+def dock_freeboards(decks: DockDecks, draft: typing.SupportsFloat | typing.SupportsIndex, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict:
+    """
+    Least freeboards (m) of the pontoon deck on the centreline and at the wing walls and of the top deck, at mid-ship draught `draft` (m), heel and trim (deg).
     """
 def equilibrium(hull: typing.Any, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665, tanks: TankSet = None, volumes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None) -> EquilibriumResult:
     """

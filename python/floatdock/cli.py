@@ -1,4 +1,4 @@
-"""The ``floatdock`` command line: ``floatdock run``, ``floatdock check FILE``.
+"""The ``floatdock`` command line: ``floatdock run``, ``floatdock check MODEL``.
 
 Subcommands grow with the engine; each reports bad input as one clear line on stderr and a
 non-zero exit status, never a traceback.
@@ -44,19 +44,40 @@ def _run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _vessel_report(vessel: fd.io.VesselModel) -> str:
+    c = vessel.docking_condition
+    lines = [f"vessel '{vessel.name}' ({vessel.source})"]
+    lines += [f"  {key:<40} {value}" for key, value in vessel.summary().items()]
+    eq = fd.equilibrium(vessel.hull(), c.mass, c.centre_of_gravity)
+    h = eq.hydrostatics
+    lines += [
+        "",
+        f"docking condition: {c.mass / 1e3:,.1f} t, LCG {c.lcg:.3f} m, KG {c.vcg:.3f} m",
+        f"  equilibrium {eq.status}: draught mid {h.draft_mid:.3f} m, aft {h.draft_aft:.3f} m, "
+        f"fwd {h.draft_fwd:.3f} m (trim {h.draft_aft - h.draft_fwd:.3f} m by the stern)",
+        f"  LCB {h.cob[0]:.3f} m, KB {h.kb:.3f} m, waterplane {h.waterplane_area:.1f} m², "
+        f"GM_T {eq.gm_t:.3f} m, GM_L {eq.gm_l:.1f} m",
+    ]
+    return "\n".join(lines)
+
+
 def _check(args: argparse.Namespace) -> int:
     path = Path(args.model)
-    if path.suffix.lower() not in {".stl", ".obj", ".off", ".ply", ".gdf"}:
-        print(
-            f"floatdock check: '{path}': only mesh files (.stl .obj .off .ply .gdf) can be "
-            "checked so far",
-            file=sys.stderr,
-        )
-        return 2
-    hull = fd.Hull.from_file(path)
-    print("mesh is closed, manifold, outward-oriented and free of self-intersections")
-    print(_hull_summary(hull))
-    return 0
+    if path.suffix.lower() in {".stl", ".obj", ".off", ".ply", ".gdf"}:
+        hull = fd.Hull.from_file(path)
+        print("mesh is closed, manifold, outward-oriented and free of self-intersections")
+        print(_hull_summary(hull))
+        return 0
+    model = fd.load_model(path)
+    if isinstance(model, fd.io.VesselModel):
+        print(_vessel_report(model))
+        return 0
+    from floatdock.model_check import check_dock, format_dock_check
+
+    vessel = fd.load_vessel(args.vessel) if args.vessel else None
+    check = check_dock(model, vessel)
+    print(format_dock_check(check))
+    return 0 if all(r.passed for r in check.criteria) or not args.strict else 3
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -76,8 +97,16 @@ def build_parser() -> argparse.ArgumentParser:
     )
     run.set_defaults(handler=_run)
 
-    check = sub.add_parser("check", help="validate a model file and print its summary")
-    check.add_argument("model", help="a mesh file (.stl, .obj, .off, .ply, .gdf)")
+    check = sub.add_parser(
+        "check", help="validate a dock, vessel or mesh file and print its summary and criteria"
+    )
+    check.add_argument("model", help="a dock or vessel TOML file, or a mesh file")
+    check.add_argument(
+        "--vessel", help="a vessel TOML file: the dock's working condition with it on the blocks"
+    )
+    check.add_argument(
+        "--strict", action="store_true", help="exit with status 3 when a criterion fails"
+    )
     check.set_defaults(handler=_check)
     return parser
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <tuple>
 #include <unordered_map>
 
 #include "cgal_adapter.hpp"
@@ -17,63 +19,94 @@ struct WorkMesh {
   std::vector<std::array<int, 3>> triangles;
 };
 
-// Splits every triangle that crosses the plane x = c, so that afterwards each triangle lies on
-// one side (vertices within `snap` of the plane are moved onto it first). Crossing points are
-// computed once per edge, so the two triangles of an edge share them and the mesh stays closed.
-void split_at_plane(WorkMesh& mesh, double c, double snap) {
-  for (auto& v : mesh.vertices) {
-    if (std::abs(v.x() - c) <= snap) v.x() = c;
+// Cuts the hull's triangles into slabs: each triangle is clipped against every station interval
+// it spans ([x_k, x_k+1], a convex polygon walked along the triangle's own edges) and fanned.
+// A crossing point of an edge with a station is computed once, from the edge's lower-index end,
+// so the two triangles of an edge share it and every slab's surface stays closed.
+class SlabCutter {
+ public:
+  SlabCutter(const TriangleMesh& hull, const std::vector<double>& stations, double snap)
+      : stations_(stations) {
+    for (Eigen::Index i = 0; i < hull.num_vertices(); ++i) {
+      Eigen::Vector3d v = hull.vertex(i);
+      for (double c : stations) {
+        if (std::abs(v.x() - c) <= snap) v.x() = c;  // on a station: exactly on its plane
+      }
+      mesh.vertices.push_back(v);
+    }
   }
-  auto side = [&](int v) {
-    const double d = mesh.vertices[v].x() - c;
-    return d > 0.0 ? 1 : (d < 0.0 ? -1 : 0);
-  };
-  std::unordered_map<std::uint64_t, int> crossing_of_edge;
-  auto crossing = [&](int a, int b) {
-    const std::uint64_t key = a < b ? (std::uint64_t(a) << 32 | std::uint32_t(b))
-                                    : (std::uint64_t(b) << 32 | std::uint32_t(a));
-    auto it = crossing_of_edge.find(key);
-    if (it != crossing_of_edge.end()) return it->second;
+
+  WorkMesh mesh;
+
+  // Appends the pieces of triangle (a, b, c) to the slabs it spans.
+  void cut(const std::array<int, 3>& t, std::vector<std::vector<std::array<int, 3>>>& slabs) {
+    double lo_x = INFINITY, hi_x = -INFINITY;
+    for (int v : t) {
+      lo_x = std::min(lo_x, mesh.vertices[v].x());
+      hi_x = std::max(hi_x, mesh.vertices[v].x());
+    }
+    const std::size_t n = stations_.size() - 1;
+    std::size_t first = slab_of(lo_x, false), last = slab_of(hi_x, true);
+    if (first >= last) {
+      slabs[std::min(first, n - 1)].push_back(t);
+      return;
+    }
+    for (std::size_t k = first; k <= last && k < n; ++k) {
+      std::vector<int> polygon;
+      for (int e = 0; e < 3; ++e) append_edge_part(t[e], t[(e + 1) % 3], k, polygon);
+      for (std::size_t j = 1; j + 1 < polygon.size(); ++j) {
+        slabs[k].push_back({polygon[0], polygon[j], polygon[j + 1]});
+      }
+    }
+  }
+
+ private:
+  // The slab holding x: for a lower end, the slab starting at or before x; for an upper end,
+  // the slab ending at or after x.
+  std::size_t slab_of(double x, bool upper) const {
+    const auto begin = stations_.begin() + 1, end = stations_.end() - 1;
+    const auto it = upper ? std::lower_bound(begin, end, x) : std::upper_bound(begin, end, x);
+    return static_cast<std::size_t>(it - stations_.begin()) - 1;
+  }
+
+  // The part of edge u → v inside slab k, in order from u (v itself is the next edge's start).
+  void append_edge_part(int u, int v, std::size_t k, std::vector<int>& polygon) {
+    const double lo = stations_[k], hi = stations_[k + 1];
+    const double xu = mesh.vertices[u].x(), xv = mesh.vertices[v].x();
+    if (xu >= lo && xu <= hi) polygon.push_back(u);
+    // Crossings strictly inside the edge, in order of distance from u.
+    int crossings[2];
+    int count = 0;
+    for (std::size_t plane : {k, k + 1}) {
+      const double c = stations_[plane];
+      if ((xu < c && xv > c) || (xu > c && xv < c)) crossings[count++] = crossing(u, v, plane);
+    }
+    if (count == 2 && std::abs(mesh.vertices[crossings[0]].x() - xu) >
+                          std::abs(mesh.vertices[crossings[1]].x() - xu)) {
+      std::swap(crossings[0], crossings[1]);
+    }
+    for (int i = 0; i < count; ++i) polygon.push_back(crossings[i]);
+  }
+
+  int crossing(int a, int b, std::size_t plane) {
     const int lo = std::min(a, b), hi = std::max(a, b);
+    const auto key = std::make_tuple(lo, hi, plane);
+    const auto it = crossings_.find(key);
+    if (it != crossings_.end()) return it->second;
+    const double c = stations_[plane];
     const Eigen::Vector3d& p = mesh.vertices[lo];
     const Eigen::Vector3d& q = mesh.vertices[hi];
     Eigen::Vector3d point = p + (c - p.x()) / (q.x() - p.x()) * (q - p);
     point.x() = c;
     mesh.vertices.push_back(point);
     const int index = static_cast<int>(mesh.vertices.size()) - 1;
-    crossing_of_edge.emplace(key, index);
+    crossings_.emplace(key, index);
     return index;
-  };
-  std::vector<std::array<int, 3>> out;
-  out.reserve(mesh.triangles.size() + 16);
-  for (const auto& t : mesh.triangles) {
-    const int s[3] = {side(t[0]), side(t[1]), side(t[2])};
-    const bool positive = s[0] > 0 || s[1] > 0 || s[2] > 0;
-    const bool negative = s[0] < 0 || s[1] < 0 || s[2] < 0;
-    if (!(positive && negative)) {
-      out.push_back(t);
-      continue;
-    }
-    // Walk the triangle's boundary, inserting crossing points: the loop, cut at the (one or
-    // two) points on the plane, gives one polygon per side, each fanned into triangles.
-    std::vector<int> loop;
-    for (int k = 0; k < 3; ++k) {
-      const int j = (k + 1) % 3;
-      loop.push_back(t[k]);
-      if (s[k] * s[j] < 0) loop.push_back(crossing(t[k], t[j]));
-    }
-    for (int wanted : {1, -1}) {
-      std::vector<int> polygon;
-      for (int v : loop) {
-        if (side(v) == wanted || side(v) == 0) polygon.push_back(v);
-      }
-      for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
-        out.push_back({polygon[0], polygon[k], polygon[k + 1]});
-      }
-    }
   }
-  mesh.triangles = std::move(out);
-}
+
+  const std::vector<double>& stations_;
+  std::map<std::tuple<int, int, std::size_t>, int> crossings_;
+};
 
 // The triangles of one slab plus caps on its open ends: the slab's boundary loops lie in the
 // station planes; each is closed by a planar triangulation (CGAL triangulate_hole_polyline)
@@ -174,23 +207,14 @@ HullSections build_hull_sections(const Hull& hull, std::vector<double> stations)
     sections.slabs.push_back(hull.mesh());
     return sections;
   }
-  WorkMesh work;
-  for (Eigen::Index i = 0; i < hull.mesh().num_vertices(); ++i) {
-    work.vertices.push_back(hull.mesh().vertex(i));
-  }
-  for (Eigen::Index t = 0; t < hull.mesh().num_triangles(); ++t) {
-    work.triangles.push_back(
-        {hull.mesh().triangles(t, 0), hull.mesh().triangles(t, 1), hull.mesh().triangles(t, 2)});
-  }
-  for (std::size_t k = 1; k < n; ++k) split_at_plane(work, sections.stations[k], merge);
-  // Each triangle now lies in one interval: the one holding its centroid.
+  SlabCutter cutter(hull.mesh(), sections.stations, merge);
   std::vector<std::vector<std::array<int, 3>>> per_slab(n);
-  for (const auto& t : work.triangles) {
-    const double xc =
-        (work.vertices[t[0]].x() + work.vertices[t[1]].x() + work.vertices[t[2]].x()) / 3.0;
-    const auto it = std::upper_bound(sections.stations.begin() + 1, sections.stations.end() - 1, xc);
-    per_slab[static_cast<std::size_t>(it - sections.stations.begin()) - 1].push_back(t);
+  for (Eigen::Index t = 0; t < hull.mesh().num_triangles(); ++t) {
+    cutter.cut({hull.mesh().triangles(t, 0), hull.mesh().triangles(t, 1),
+                hull.mesh().triangles(t, 2)},
+               per_slab);
   }
+  const WorkMesh& work = cutter.mesh;
   sections.slabs.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::string name = hull.source() + " slab x ∈ [" +

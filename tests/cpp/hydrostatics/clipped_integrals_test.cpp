@@ -164,3 +164,41 @@ TEST(BuoyancyStiffness, MatchesFiniteDifferences) {
     }
   }
 }
+
+TEST(HullSections, CutsAGeneralMeshIntoClosedSlabs) {
+  // A Wigley hull (curved, 3274 triangles) cut at stations that fall between its grid lines:
+  // every slab is closed (build_hull_sections validates each), and the slabs' volumes and first
+  // moments add up to the hull's (divergence theorem on the same surface plus cancelling caps,
+  // so round-off only: 1e-12 relative).
+  const auto hull = fg::wigley_hull(100.0, 10.0, 6.0, 10.0);
+  const auto sections = fg::build_hull_sections(hull, {7.3, 21.1, 50.0, 64.9, 88.8});
+  ASSERT_EQ(sections.slabs.size(), 6u);
+  double volume = 0.0, moment_x = 0.0;
+  for (const auto& slab : sections.slabs) {
+    const auto integrals = fg::mesh_integrals(slab);
+    volume += integrals.volume;
+    moment_x += integrals.volume * integrals.centroid.x();
+  }
+  EXPECT_NEAR(volume, hull.volume(), 1e-12 * hull.volume());
+  EXPECT_NEAR(moment_x, hull.volume() * hull.centroid().x(), 1e-12 * hull.volume() * 100.0);
+}
+
+TEST(HullSections, UDockSlabsCarryTheirShareOfTheSection) {
+  // FD150's U-section prism cut at the pontoon tank bulkheads (no vertices there before the
+  // cut): each slab's volume is the section area × its length, exactly.
+  const auto hull = fg::u_dock_hull(150.0, 40.0, 4.5, 4.0, 16.0);
+  std::vector<double> stations;
+  for (int k = 1; k < 8; ++k) stations.push_back(18.75 * k);
+  const auto sections = fg::build_hull_sections(hull, stations);
+  const double area = 40.0 * 4.5 + 2 * 4.0 * (16.0 - 4.5);
+  for (std::size_t k = 0; k < sections.slabs.size(); ++k) {
+    const auto& slab = sections.slabs[k];
+    EXPECT_NEAR(fg::mesh_integrals(slab).volume, area * 18.75, 1e-11 * area * 150.0);
+    // Interior slabs are cut alike (pieces of the same long triangles and two minimal caps):
+    // the count does not grow along the hull.
+    if (k > 0 && k + 1 < sections.slabs.size()) {
+      EXPECT_EQ(slab.triangles.rows(), sections.slabs[1].triangles.rows());
+    }
+    EXPECT_LE(slab.triangles.rows(), 80);
+  }
+}
