@@ -14,3 +14,9 @@ set_target_properties(_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_I
 target_compile_options(_core PRIVATE -Wall -Wextra)
 
 install(TARGETS _core LIBRARY DESTINATION floatdock)
+
+# The reference models travel with the package (floatdock/data), so that `floatdock run` and
+# users find FD150 and RV115 after a plain install.
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/data/docks" "${PROJECT_SOURCE_DIR}/data/vessels"
+        DESTINATION floatdock/data
+        FILES_MATCHING PATTERN "*.toml" PATTERN "*.stl" PATTERN "*.csv")

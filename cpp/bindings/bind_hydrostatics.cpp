@@ -440,6 +440,18 @@ void bind_hydrostatics(py::module_& m) {
       "Exact hydrostatics at a pose: `draft` is the mark reading at x = L/2 on the centreline "
       "(m), heel and trim in degrees (heel + = starboard down, trim + = bow down). "
       "`station_offsets` (m, one per station) deflect a HullSections vertically.";
+  // The HullSections overload first: it is the one repeated in loops, so it should not pay for
+  // a failed match of the Hull overload.
+  m.def(
+      "hydrostatics",
+      [](const HullSections& sections, double draft, double heel, double trim, double rho,
+         double g, const std::optional<Eigen::VectorXd>& station_offsets) {
+        return hydrostatics_at(sections, draft, heel, trim, rho, g,
+                               station_offsets ? *station_offsets : Eigen::VectorXd());
+      },
+      py::arg("hull"), py::arg("draft"), py::arg("heel") = 0.0, py::arg("trim") = 0.0,
+      py::kw_only(), py::arg("rho") = 1025.0, py::arg("g") = 9.80665,
+      py::arg("station_offsets") = py::none(), hydrostatics_doc);
   m.def(
       "hydrostatics",
       [](const geometry::Hull& hull, double draft, double heel, double trim, double rho,
@@ -449,15 +461,6 @@ void bind_hydrostatics(py::module_& m) {
       },
       py::arg("hull"), py::arg("draft"), py::arg("heel") = 0.0, py::arg("trim") = 0.0,
       py::kw_only(), py::arg("rho") = 1025.0, py::arg("g") = 9.80665, hydrostatics_doc);
-  m.def(
-      "hydrostatics",
-      [](const HullSections& sections, double draft, double heel, double trim, double rho,
-         double g, const Eigen::VectorXd& station_offsets) {
-        return hydrostatics_at(sections, draft, heel, trim, rho, g, station_offsets);
-      },
-      py::arg("hull"), py::arg("draft"), py::arg("heel") = 0.0, py::arg("trim") = 0.0,
-      py::kw_only(), py::arg("rho") = 1025.0, py::arg("g") = 9.80665,
-      py::arg("station_offsets") = Eigen::VectorXd(), hydrostatics_doc);
 
   py::class_<EquilibriumResult>(m, "EquilibriumResult",
                                 "Free-floating equilibrium: status, pose and hydrostatics.")

@@ -562,12 +562,12 @@ def hull_bottom_height_map(hull: Hull, x: collections.abc.Sequence[typing.Suppor
     Samples the lowest hull point above each (x[i], y[j]) by ray shooting (CGAL).
     """
 @typing.overload
-def hydrostatics(hull: Hull, draft: typing.SupportsFloat | typing.SupportsIndex, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> HydrostaticProperties:
+def hydrostatics(hull: HullSections, draft: typing.SupportsFloat | typing.SupportsIndex, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665, station_offsets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None) -> HydrostaticProperties:
     """
     Exact hydrostatics at a pose: `draft` is the mark reading at x = L/2 on the centreline (m), heel and trim in degrees (heel + = starboard down, trim + = bow down). `station_offsets` (m, one per station) deflect a HullSections vertically.
     """
 @typing.overload
-def hydrostatics(hull: HullSections, draft: typing.SupportsFloat | typing.SupportsIndex, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665, station_offsets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] = ...) -> HydrostaticProperties:
+def hydrostatics(hull: Hull, draft: typing.SupportsFloat | typing.SupportsIndex, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> HydrostaticProperties:
     """
     Exact hydrostatics at a pose: `draft` is the mark reading at x = L/2 on the centreline (m), heel and trim in degrees (heel + = starboard down, trim + = bow down). `station_offsets` (m, one per station) deflect a HullSections vertically.
     """

@@ -13,9 +13,6 @@ from pathlib import Path
 
 import floatdock as fd
 
-# The FD150 reference dock's pontoon as a box (REFERENCE_DOCK.md): 150 m × 40 m × 4.5 m.
-_DEFAULT_BOX = (150.0, 40.0, 4.5)
-
 
 def _hull_summary(hull: fd.Hull) -> str:
     (x0, y0, z0), (x1, y1, z1) = hull.bounds
@@ -36,11 +33,23 @@ def _hull_summary(hull: fd.Hull) -> str:
 
 
 def _run(args: argparse.Namespace) -> int:
-    length, breadth, depth = args.box
-    hull = fd.Hull.box(length, breadth, depth)
-    print(f"floatdock {fd.__version__}: the coupled simulation is not built yet; the hull of")
-    print(f"a {length:g} m × {breadth:g} m × {depth:g} m box (the FD150 pontoon by default):")
-    print(_hull_summary(hull))
+    if args.scenario is not None:
+        print(
+            f"floatdock run: '{args.scenario}': scenarios need the coupled simulation, which is "
+            "not built yet; without a scenario `floatdock run` checks the reference dock",
+            file=sys.stderr,
+        )
+        return 2
+    from floatdock.model_check import check_dock, format_dock_check
+    from floatdock.reference import reference_dock_path, reference_vessel_path
+
+    dock, vessel = fd.load_dock(reference_dock_path()), fd.load_vessel(reference_vessel_path())
+    print(
+        f"floatdock {fd.__version__}: the coupled simulation is not built yet; the default case "
+        f"is the reference dock {dock.name} with {vessel.name} on its blocks, checked statically."
+    )
+    print()
+    print(format_dock_check(check_dock(dock, vessel)))
     return 0
 
 
@@ -86,15 +95,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"floatdock {fd.__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
 
-    run = sub.add_parser("run", help="run the default case and print its summary")
-    run.add_argument(
-        "--box",
-        nargs=3,
-        type=float,
-        default=_DEFAULT_BOX,
-        metavar=("LENGTH", "BREADTH", "DEPTH"),
-        help="box dimensions in metres (default: the FD150 pontoon, 150 40 4.5)",
-    )
+    run = sub.add_parser("run", help="run a scenario (default: check the reference dock)")
+    run.add_argument("scenario", nargs="?", help="a scenario TOML file (not supported yet)")
     run.set_defaults(handler=_run)
 
     check = sub.add_parser(

@@ -18,7 +18,8 @@ def _floatdock(*args: str) -> subprocess.CompletedProcess[str]:
 def test_run_prints_the_summary() -> None:
     result = _floatdock("run")
     assert result.returncode == 0, result.stderr
-    assert "volume         27000.000 m³" in result.stdout
+    assert "reference dock FD150 with RV115" in result.stdout
+    assert "class-rule criteria" in result.stdout
 
 
 def test_check_a_good_mesh(tmp_path: Path) -> None:
