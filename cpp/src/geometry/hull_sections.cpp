@@ -111,8 +111,33 @@ class SlabCutter {
 // The triangles of one slab plus caps on its open ends: the slab's boundary loops lie in the
 // station planes; each is closed by a planar triangulation (CGAL triangulate_hole_polyline)
 // oriented with its normal pointing out of the slab (−x at the aft station, +x at the fore).
-TriangleMesh closed_slab(const WorkMesh& mesh, const std::vector<std::array<int, 3>>& triangles,
-                         double x_aft, const std::string& name) {
+// A mesh of the given triangles over their own compacted vertices.
+TriangleMesh compact(const WorkMesh& mesh, const std::vector<std::array<int, 3>>& triangles) {
+  std::unordered_map<int, int> local;
+  TriangleMesh out;
+  std::vector<Eigen::Vector3d> points;
+  out.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      auto [it, inserted] = local.emplace(triangles[t][k], static_cast<int>(points.size()));
+      if (inserted) points.push_back(mesh.vertices[triangles[t][k]]);
+      out.triangles(static_cast<Eigen::Index>(t), k) = it->second;
+    }
+  }
+  out.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    out.vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  }
+  return out;
+}
+
+struct SlabParts {
+  TriangleMesh closed;    // the slab: its hull surface and both caps
+  TriangleMesh fore_cap;  // the cap at its fore station, normal +x (empty at the hull's end)
+};
+
+SlabParts closed_slab(const WorkMesh& mesh, const std::vector<std::array<int, 3>>& triangles,
+                      double x_aft, const std::string& name) {
   std::unordered_map<std::uint64_t, int> next_of;  // directed boundary edge b → a (reversed)
   std::unordered_map<std::uint64_t, int> count;
   auto key = [](int a, int b) {
@@ -134,7 +159,7 @@ TriangleMesh closed_slab(const WorkMesh& mesh, const std::vector<std::array<int,
     }
   }
   std::vector<std::array<int, 3>> all = triangles;
-  std::vector<int> extra_vertices;
+  std::vector<std::array<int, 3>> fore_cap;
   while (!cap_next.empty()) {
     std::vector<int> loop;
     int v = cap_next.begin()->first;
@@ -160,25 +185,10 @@ TriangleMesh closed_slab(const WorkMesh& mesh, const std::vector<std::array<int,
                                     .cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]]);
       if ((n.x() > 0.0) == aft) std::swap(tri[1], tri[2]);
       all.push_back(tri);
+      if (!aft) fore_cap.push_back(tri);
     }
   }
-  // Compact the vertices this slab uses.
-  std::unordered_map<int, int> local;
-  TriangleMesh slab;
-  std::vector<Eigen::Vector3d> points;
-  slab.triangles.resize(static_cast<Eigen::Index>(all.size()), 3);
-  for (std::size_t t = 0; t < all.size(); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      auto [it, inserted] = local.emplace(all[t][k], static_cast<int>(points.size()));
-      if (inserted) points.push_back(mesh.vertices[all[t][k]]);
-      slab.triangles(static_cast<Eigen::Index>(t), k) = it->second;
-    }
-  }
-  slab.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    slab.vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
-  }
-  return slab;
+  return SlabParts{compact(mesh, all), compact(mesh, fore_cap)};
 }
 
 }  // namespace
@@ -203,8 +213,10 @@ HullSections build_hull_sections(const Hull& hull, std::vector<double> stations)
   }
   sections.stations.back() = x_max;
   const std::size_t n = sections.stations.size() - 1;
+  sections.station_caps.resize(n + 1);  // the hull's own ends have no cap
   if (n == 1) {
     sections.slabs.push_back(hull.mesh());
+    sections.sides.push_back(hull.mesh());
     return sections;
   }
   SlabCutter cutter(hull.mesh(), sections.stations, merge);
@@ -220,9 +232,11 @@ HullSections build_hull_sections(const Hull& hull, std::vector<double> stations)
     const std::string name = hull.source() + " slab x ∈ [" +
                              format_number(sections.stations[k]) + ", " +
                              format_number(sections.stations[k + 1]) + "]";
-    TriangleMesh slab = closed_slab(work, per_slab[k], sections.stations[k], name);
-    validate_closed_mesh(slab, name);
-    sections.slabs.push_back(std::move(slab));
+    SlabParts parts = closed_slab(work, per_slab[k], sections.stations[k], name);
+    validate_closed_mesh(parts.closed, name);
+    sections.slabs.push_back(std::move(parts.closed));
+    sections.sides.push_back(compact(work, per_slab[k]));
+    if (k + 1 < n) sections.station_caps[k + 1] = std::move(parts.fore_cap);
   }
   return sections;
 }

@@ -41,6 +41,18 @@ ClippedIntegrals& ClippedIntegrals::operator+=(const ClippedIntegrals& o) {
   return *this;
 }
 
+ClippedIntegrals& ClippedIntegrals::operator-=(const ClippedIntegrals& o) {
+  volume -= o.volume;
+  first_moment -= o.first_moment;
+  area -= o.area;
+  area_x -= o.area_x;
+  area_y -= o.area_y;
+  area_xx -= o.area_xx;
+  area_yy -= o.area_yy;
+  area_xy -= o.area_xy;
+  return *this;
+}
+
 Eigen::Vector3d ClippedIntegrals::centroid() const {
   return volume > 0.0 ? Eigen::Vector3d(first_moment / volume) : Eigen::Vector3d::Zero();
 }

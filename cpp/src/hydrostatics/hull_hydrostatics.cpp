@@ -5,10 +5,27 @@
 namespace floatdock::hydrostatics {
 
 HullWorkspace::HullWorkspace(const geometry::HullSections& sections) {
-  vertices_E.reserve(sections.slabs.size());
-  for (const auto& slab : sections.slabs) vertices_E.emplace_back(slab.vertices.rows(), 3);
-  slab.resize(sections.slabs.size());
+  for (const auto& side : sections.sides) side_vertices_E.emplace_back(side.vertices.rows(), 3);
+  for (const auto& c : sections.station_caps) cap_vertices_E.emplace_back(c.vertices.rows(), 3);
+  cap.resize(sections.station_caps.size());
+  slab.resize(sections.sides.size());
 }
+
+namespace {
+
+// Vertices to E with the girder's deflection w(x) = w0 + dw (x − x0) added along body z (an
+// affine map: planar faces stay planar, neighbouring slabs stay watertight at their station).
+void transform(const geometry::VertexArray& V_B, const Eigen::Matrix3d& R, double z_origin,
+               double x0, double w0, double dw, geometry::VertexArray& V_E) {
+  const Eigen::Vector3d t_E(0.0, 0.0, z_origin);
+  for (Eigen::Index i = 0; i < V_B.rows(); ++i) {
+    Eigen::Vector3d p = V_B.row(i).transpose();
+    p.z() += w0 + dw * (p.x() - x0);
+    V_E.row(i).noalias() = (R * p + t_E).transpose();
+  }
+}
+
+}  // namespace
 
 void evaluate_hull(const geometry::HullSections& sections, const FloatingPose& pose,
                    const Eigen::Ref<const Eigen::VectorXd>& station_offsets,
@@ -20,24 +37,25 @@ void evaluate_hull(const geometry::HullSections& sections, const FloatingPose& p
                      " values for " + std::to_string(sections.stations.size()) + " stations");
   }
   ws.total.reset();
-  for (std::size_t k = 0; k < sections.slabs.size(); ++k) {
-    const auto& V_B = sections.slabs[k].vertices;
-    auto& V_E = ws.vertices_E[k];
-    // Per-vertex fixed-size products: for a few hundred rows this beats a dynamic GEMM.
-    const Eigen::Vector3d t_E(0.0, 0.0, pose.z_origin);
+  const std::size_t n = sections.sides.size();
+  auto offset = [&](std::size_t j) { return deflected ? station_offsets[j] : 0.0; };
+  for (std::size_t j = 1; j < n; ++j) {  // interior station caps, once each
+    transform(sections.station_caps[j].vertices, R, pose.z_origin, sections.stations[j],
+              offset(j), 0.0, ws.cap_vertices_E[j]);
+    ws.cap[j].reset();
+    accumulate_below_plane(ws.cap_vertices_E[j], sections.station_caps[j].triangles, 0.0,
+                           ws.cap[j]);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
     const double x0 = sections.stations[k], x1 = sections.stations[k + 1];
-    const double w0 = deflected ? station_offsets[k] : 0.0;
-    const double dw = deflected ? (station_offsets[k + 1] - w0) / (x1 - x0) : 0.0;
-    for (Eigen::Index i = 0; i < V_B.rows(); ++i) {
-      Eigen::Vector3d p = V_B.row(i).transpose();
-      // Linear deflection between the slab's stations: an affine map, so planar faces stay
-      // planar and neighbouring slabs stay watertight at their common station.
-      if (deflected) p.z() += w0 + dw * (p.x() - x0);
-      V_E.row(i).noalias() = (R * p + t_E).transpose();
-    }
-    ws.slab[k].reset();
-    accumulate_below_plane(V_E, sections.slabs[k].triangles, 0.0, ws.slab[k]);
-    ws.total += ws.slab[k];
+    transform(sections.sides[k].vertices, R, pose.z_origin, x0, offset(k),
+              (offset(k + 1) - offset(k)) / (x1 - x0), ws.side_vertices_E[k]);
+    ClippedIntegrals& s = ws.slab[k];
+    s.reset();
+    accumulate_below_plane(ws.side_vertices_E[k], sections.sides[k].triangles, 0.0, s);
+    if (k + 1 < n) s += ws.cap[k + 1];
+    if (k > 0) s -= ws.cap[k];
+    ws.total += s;
   }
 }
 

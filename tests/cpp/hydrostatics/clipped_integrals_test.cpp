@@ -134,8 +134,7 @@ TEST(BuoyancyStiffness, MatchesFiniteDifferences) {
       // Evaluate with the general rotation: transform the slab vertices by hand.
       ws.total.reset();
       for (std::size_t k = 0; k < sections.slabs.size(); ++k) {
-        auto& V = ws.vertices_E[k];
-        V = sections.slabs[k].vertices * R.transpose();
+        fg::VertexArray V = sections.slabs[k].vertices * R.transpose();
         V.rowwise() += (Eigen::Vector3d(0, 0, p.z_origin) + dt).transpose();
         fh::ClippedIntegrals s;
         fh::accumulate_below_plane(V, sections.slabs[k].triangles, 0.0, s);

@@ -15,6 +15,12 @@ namespace floatdock::geometry {
 struct HullSections {
   std::vector<double> stations;       ///< ascending body x (m); size = slabs.size() + 1
   std::vector<TriangleMesh> slabs;    ///< one closed mesh per station interval
+  /// The same slabs for evaluation, each cap stored once: slab k = sides[k] (its part of the hull
+  /// surface, open) + station_caps[k + 1] − station_caps[k], where station_caps[j] is the section
+  /// at stations[j] with normal +x (empty at the hull's two ends). Clipping a cap once serves
+  /// both slabs that share it; a reversed triangle's integrals are exactly the negated ones.
+  std::vector<TriangleMesh> sides;
+  std::vector<TriangleMesh> station_caps;
   double length = 0.0;                ///< x extent of the hull (m)
   double x_min = 0.0;                 ///< aft end of the hull (m)
 };

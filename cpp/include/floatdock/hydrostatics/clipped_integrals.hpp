@@ -32,6 +32,7 @@ struct ClippedIntegrals {
 
   void reset() { *this = ClippedIntegrals{}; }
   ClippedIntegrals& operator+=(const ClippedIntegrals& other);
+  ClippedIntegrals& operator-=(const ClippedIntegrals& other);
   /// Centroid of V (x, y, z relative to the plane); zero if V is empty.
   Eigen::Vector3d centroid() const;
 };

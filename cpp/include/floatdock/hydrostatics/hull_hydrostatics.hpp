@@ -15,7 +15,9 @@ namespace floatdock::hydrostatics {
 /// Buffers reused at every evaluation (sized once for one HullSections).
 struct HullWorkspace {
   explicit HullWorkspace(const geometry::HullSections& sections);
-  std::vector<geometry::VertexArray> vertices_E;  ///< per slab: vertices in the E frame (m)
+  std::vector<geometry::VertexArray> side_vertices_E;  ///< per slab side: E-frame vertices (m)
+  std::vector<geometry::VertexArray> cap_vertices_E;   ///< per station cap: E-frame vertices (m)
+  std::vector<ClippedIntegrals> cap;              ///< per station cap (normal +x)
   std::vector<ClippedIntegrals> slab;             ///< per slab, in E (z relative to the water)
   ClippedIntegrals total;                         ///< the sum over the slabs
 };
