@@ -6,4 +6,6 @@ namespace floatdock::bindings {
 void bind_core(pybind11::module_& m);
 void bind_geometry(pybind11::module_& m);
 void bind_hydrostatics(pybind11::module_& m);
+void bind_hydraulics(pybind11::module_& m);
+void bind_mooring(pybind11::module_& m);
 }  // namespace floatdock::bindings

@@ -6,4 +6,6 @@ PYBIND11_MODULE(_core, m) {
   floatdock::bindings::bind_core(m);
   floatdock::bindings::bind_geometry(m);
   floatdock::bindings::bind_hydrostatics(m);
+  floatdock::bindings::bind_hydraulics(m);
+  floatdock::bindings::bind_mooring(m);
 }
