@@ -7,6 +7,7 @@ function(floatdock_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE floatdock_core GTest::gtest_main)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests/cpp/common")
   target_compile_definitions(${name} PRIVATE
     FLOATDOCK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

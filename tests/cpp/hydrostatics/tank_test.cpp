@@ -20,34 +20,7 @@
 #include "floatdock/core/rotation.hpp"
 #include "floatdock/geometry/hull.hpp"
 
-// ---------------------------------------------------------------------------------------------
-// Allocation counter (glibc only): this executable interposes malloc/calloc/realloc, so every
-// heap allocation of the process (operator new and Eigen's aligned_malloc both end in malloc) is
-// counted while counting is switched on. As in tests/cpp/structure/sparse_cholesky_test.cpp.
-#if defined(__GLIBC__)
-#define FLOATDOCK_TANK_COUNT_ALLOCATIONS 1
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* pointer, std::size_t size);
-void* malloc(std::size_t size) noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_calloc(count, size);
-}
-void* realloc(void* pointer, std::size_t size) noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_realloc(pointer, size);
-}
-}
-#endif
+#include "allocation_counter.hpp"
 
 namespace fg = floatdock::geometry;
 namespace fh = floatdock::hydrostatics;
@@ -527,7 +500,7 @@ TEST(TankSet, EvaluateAllocatesNothing) {
   }
   const fh::FloatingPose pose{-3.0, radians_from_degrees(2.0), radians_from_degrees(0.5)};
   fh::evaluate_tanks(set, pose, volumes, workspace);  // warm-up
-#if FLOATDOCK_TANK_COUNT_ALLOCATIONS
+#if FLOATDOCK_COUNT_ALLOCATIONS
   g_allocations = 0;
   g_counting = true;
   {

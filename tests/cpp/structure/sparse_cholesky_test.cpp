@@ -22,34 +22,7 @@
 
 #include "floatdock/core/errors.hpp"
 
-// ---------------------------------------------------------------------------------------------
-// Allocation counter (glibc only): this executable interposes malloc/calloc/realloc, so every
-// heap allocation of the process (operator new, Eigen, CHOLMOD via SuiteSparse_config's
-// malloc_func) is counted while counting is switched on.
-#if defined(__GLIBC__)
-#define FLOATDOCK_COUNT_ALLOCATIONS 1
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* pointer, std::size_t size);
-void* malloc(std::size_t size) noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_calloc(count, size);
-}
-void* realloc(void* pointer, std::size_t size) noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_realloc(pointer, size);
-}
-}
-#endif
+#include "allocation_counter.hpp"
 
 namespace floatdock::structure {
 namespace {
@@ -568,7 +541,7 @@ TEST_P(SparseCholeskyMethodTest, MultipleRightHandSidesMatchColumnByColumn) {
   cholesky.solve_columns(MatrixXd(n, 0), none);
 }
 
-#if defined(FLOATDOCK_COUNT_ALLOCATIONS)
+#if FLOATDOCK_COUNT_ALLOCATIONS
 // Reference: the requirement itself: after the first solve, solve() makes no heap allocation
 // (counted exactly by the malloc/calloc/realloc interposition above), also after a
 // refactorisation; the same for solve_columns() with an unchanged number of columns when the
