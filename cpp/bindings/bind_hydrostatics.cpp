@@ -394,6 +394,14 @@ void bind_hydrostatics(py::module_& m) {
            "Splits `hull` at `stations` (body x, m) with CGAL; the hull's ends are always "
            "stations.")
       .def_readonly("stations", &HullSections::stations, "Station x positions (m), ascending.")
+      .def_static(
+          "knuckles",
+          [](const geometry::Hull& hull, double min_angle) {
+            return geometry::knuckle_stations(hull, radians_from_degrees(min_angle));
+          },
+          py::arg("hull"), py::arg("min_angle") = 10.0,
+          "Body x (m) of the hull's transverse knuckles: edges across the hull where the faces "
+          "meet at more than `min_angle` degrees (ends excluded).")
       .def_readonly("length", &HullSections::length, "x extent of the hull (m).")
       .def_property_readonly("num_slabs", [](const HullSections& s) { return s.slabs.size(); })
       .def("__repr__", [](const HullSections& s) {

@@ -331,6 +331,11 @@ class HullSections:
     """
     A hull split into closed slabs between stations (body x, m), for sectional buoyancy and deflected hydrostatics.
     """
+    @staticmethod
+    def knuckles(hull: Hull, min_angle: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> list[float]:
+        """
+        Body x (m) of the hull's transverse knuckles: edges across the hull where the faces meet at more than `min_angle` degrees (ends excluded).
+        """
     def __init__(self, hull: Hull, stations: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = []) -> None:
         """
         Splits `hull` at `stations` (body x, m) with CGAL; the hull's ends are always stations.

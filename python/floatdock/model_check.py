@@ -46,11 +46,17 @@ class DockCheck:
     criteria: list[_core.CriterionResult] = field(default_factory=list)
 
 
-def dock_stations(dock: DockModel) -> list[float]:
-    """Stations for the hull's slabs: tank bulkheads and block rows (body x, m)."""
-    xs = {x for t in dock.tanks for x in t.x}
+def dock_stations(dock: DockModel, spacing: float | None = None) -> list[float]:
+    """Stations for the hull's slabs (body x, m): the hull's transverse knuckles, every tank
+    bulkhead and block row, and optionally every `spacing` metres (PHYSICS.md §1)."""
+    hull = dock.hull()
+    xs = set(_core.HullSections.knuckles(hull))
+    xs |= {x for t in dock.tanks for x in t.x}
     if dock.blocks is not None:
         xs |= {b.x for b in dock.blocks.blocks}
+    if spacing is not None:
+        (x0, _, _), (x1, _, _) = hull.bounds
+        xs |= set(np.arange(x0, x1, spacing).tolist())
     return sorted(xs)
 
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <tuple>
 #include <unordered_map>
@@ -192,6 +193,45 @@ SlabParts closed_slab(const WorkMesh& mesh, const std::vector<std::array<int, 3>
 }
 
 }  // namespace
+
+std::vector<double> knuckle_stations(const Hull& hull, double min_angle) {
+  require_finite("knuckle min_angle (rad)", min_angle);
+  const TriangleMesh& mesh = hull.mesh();
+  std::vector<Eigen::Vector3d> normal(static_cast<std::size_t>(mesh.num_triangles()));
+  std::unordered_map<std::uint64_t, std::vector<int>> faces_of_edge;
+  for (Eigen::Index t = 0; t < mesh.num_triangles(); ++t) {
+    const Eigen::Vector3d a = mesh.vertex(mesh.triangles(t, 0));
+    normal[t] = (mesh.vertex(mesh.triangles(t, 1)) - a)
+                    .cross(mesh.vertex(mesh.triangles(t, 2)) - a)
+                    .normalized();
+    for (int k = 0; k < 3; ++k) {
+      std::uint64_t u = static_cast<std::uint32_t>(mesh.triangles(t, k));
+      std::uint64_t v = static_cast<std::uint32_t>(mesh.triangles(t, (k + 1) % 3));
+      if (u > v) std::swap(u, v);
+      faces_of_edge[u << 32 | v].push_back(static_cast<int>(t));
+    }
+  }
+  const double x_min = hull.bounds()(0, 0), x_max = hull.bounds()(1, 0);
+  const double merge = 1e-6 * (x_max - x_min);
+  const double cos_limit = std::cos(min_angle), transverse = std::sin(10.0 * M_PI / 180.0);
+  std::vector<double> xs;
+  for (const auto& [key, faces] : faces_of_edge) {
+    if (faces.size() != 2) continue;
+    const Eigen::Vector3d p = mesh.vertex(static_cast<Eigen::Index>(key >> 32));
+    const Eigen::Vector3d q = mesh.vertex(static_cast<Eigen::Index>(key & 0xffffffffu));
+    const Eigen::Vector3d d = (q - p).normalized();
+    if (std::abs(d.x()) > transverse) continue;
+    if (normal[faces[0]].dot(normal[faces[1]]) >= cos_limit) continue;
+    const double x = 0.5 * (p.x() + q.x());
+    if (x > x_min + merge && x < x_max - merge) xs.push_back(x);
+  }
+  std::sort(xs.begin(), xs.end());
+  std::vector<double> out;
+  for (double x : xs) {
+    if (out.empty() || x - out.back() > merge) out.push_back(x);
+  }
+  return out;
+}
 
 HullSections build_hull_sections(const Hull& hull, std::vector<double> stations) {
   HullSections sections;

@@ -201,3 +201,38 @@ TEST(HullSections, UDockSlabsCarryTheirShareOfTheSection) {
     EXPECT_LE(slab.triangles.rows(), 80);
   }
 }
+
+TEST(HullSections, KnucklesOfASteppedDeck) {
+  // A prism of L-shaped profile (x, z): deck at z = 2 aft of x = 5 and z = 3 forward of it,
+  // extruded over y ∈ [−1, 1]. Its only transverse knuckles inside the ends are the two edges of
+  // the step at x = 5 (right angles); the ends x = 0 and x = 10 are excluded by definition.
+  const double profile[6][2] = {{0, 0}, {10, 0}, {10, 3}, {5, 3}, {5, 2}, {0, 2}};
+  fg::TriangleMesh mesh;
+  mesh.vertices.resize(12, 3);
+  for (int i = 0; i < 6; ++i) {
+    mesh.vertices.row(i) << profile[i][0], -1.0, profile[i][1];     // starboard side
+    mesh.vertices.row(6 + i) << profile[i][0], 1.0, profile[i][1];  // port side
+  }
+  std::vector<std::array<int, 3>> t;
+  // The profile runs counter-clockwise seen from −y (starboard), so starboard faces keep it.
+  for (auto tri : {std::array<int, 3>{0, 1, 4}, {0, 4, 5}, {1, 2, 3}, {1, 3, 4}}) {
+    t.push_back(tri);
+    t.push_back({6 + tri[0], 6 + tri[2], 6 + tri[1]});
+  }
+  for (int i = 0; i < 6; ++i) {
+    const int j = (i + 1) % 6;
+    t.push_back({i, 6 + i, 6 + j});
+    t.push_back({i, 6 + j, j});
+  }
+  mesh.triangles.resize(static_cast<Eigen::Index>(t.size()), 3);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    mesh.triangles.row(static_cast<Eigen::Index>(k)) << t[k][0], t[k][1], t[k][2];
+  }
+  const fg::Hull hull(mesh, "stepped deck");
+  EXPECT_NEAR(hull.volume(), 2.0 * (10 * 2 + 5 * 1), 1e-12);
+  const auto knuckles = fg::knuckle_stations(hull, floatdock::core::radians_from_degrees(10.0));
+  ASSERT_EQ(knuckles.size(), 1u);
+  EXPECT_NEAR(knuckles[0], 5.0, 1e-12);
+  // A box has none inside its ends.
+  EXPECT_TRUE(fg::knuckle_stations(fg::box_hull(10, 2, 2), 0.1).empty());
+}

@@ -25,6 +25,12 @@ struct HullSections {
   double x_min = 0.0;                 ///< aft end of the hull (m)
 };
 
+/// Body x of the hull's transverse knuckles (m, ascending, the hull's ends excluded): the x of
+/// every edge that runs across the hull (|direction · x| ≤ sin 10°) and at which the two faces
+/// meet at a dihedral angle above `min_angle` (rad) — e.g. where a flat bottom starts rising, at
+/// a transom's lower edge, or along a pontoon deck step. Positions closer than 1e-6 L merge.
+std::vector<double> knuckle_stations(const Hull& hull, double min_angle);
+
 /// Splits `hull` at the requested stations (body x, m) with CGAL (PMP::clip, volume closed).
 /// The hull's own x extremes are always stations; requested stations outside (x_min, x_max)
 /// are dropped, and stations closer than 1e-9 L merge. With no stations the hull is one slab.
