@@ -47,8 +47,11 @@ class DockCheck:
 
 
 def dock_stations(dock: DockModel, spacing: float | None = None) -> list[float]:
-    """Stations for the hull's slabs (body x, m): the hull's transverse knuckles, every tank
-    bulkhead and block row, and optionally every `spacing` metres (PHYSICS.md §1)."""
+    """Stations for the hull's slabs (body x, m).
+
+    The hull's transverse knuckles, every tank bulkhead and block row, and optionally every
+    `spacing` metres (PHYSICS.md §1).
+    """
     hull = dock.hull()
     xs = set(_core.HullSections.knuckles(hull))
     xs |= {x for t in dock.tanks for x in t.x}
