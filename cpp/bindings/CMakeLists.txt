@@ -9,7 +9,8 @@ pybind11_add_module(_core NO_EXTRAS
   bind_geometry.cpp
   bind_hydraulics.cpp
   bind_hydrostatics.cpp
-  bind_mooring.cpp)
+  bind_mooring.cpp
+  bind_structure.cpp)
 target_link_libraries(_core PRIVATE floatdock_core)
 target_compile_definitions(_core PRIVATE FLOATDOCK_VERSION="${PROJECT_VERSION}")
 set_target_properties(_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

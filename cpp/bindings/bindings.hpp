@@ -8,4 +8,5 @@ void bind_geometry(pybind11::module_& m);
 void bind_hydrostatics(pybind11::module_& m);
 void bind_hydraulics(pybind11::module_& m);
 void bind_mooring(pybind11::module_& m);
+void bind_structure(pybind11::module_& m);
 }  // namespace floatdock::bindings

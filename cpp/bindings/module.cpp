@@ -8,4 +8,5 @@ PYBIND11_MODULE(_core, m) {
   floatdock::bindings::bind_hydrostatics(m);
   floatdock::bindings::bind_hydraulics(m);
   floatdock::bindings::bind_mooring(m);
+  floatdock::bindings::bind_structure(m);
 }
