@@ -19,6 +19,9 @@
 #include "floatdock/core/errors.hpp"
 #include "floatdock/core/rotation.hpp"
 #include "floatdock/geometry/hull.hpp"
+#include "floatdock/geometry/hull_builders.hpp"
+#include "floatdock/geometry/hull_sections.hpp"
+#include "floatdock/hydrostatics/hull_hydrostatics.hpp"
 
 #include "allocation_counter.hpp"
 
@@ -484,6 +487,16 @@ TEST(BoxTank, SplitHalvesAtACommonLevelCarryTheSameWater) {
   }
 }
 
+// Empty, full and partial tanks mixed (one in eight empty, one in eight full).
+Eigen::VectorXd fd150_test_volumes(const fh::TankSet& set) {
+  Eigen::VectorXd volumes(static_cast<Eigen::Index>(set.size()));
+  for (Eigen::Index i = 0; i < volumes.size(); ++i) {
+    const double capacity = set[static_cast<std::size_t>(i)].capacity();
+    volumes[i] = i % 8 == 0 ? 0.0 : i % 8 == 1 ? capacity : capacity * (i % 8) / 8.5;
+  }
+  return volumes;
+}
+
 // 7. TankSet evaluation of the 32 FD150 tanks allocates nothing: every heap allocation of the
 // process (malloc, calloc, realloc; operator new and Eigen both end there) is counted around the
 // call. By construction: vertex buffers and states are sized in TankSetWorkspace, the level
@@ -493,11 +506,7 @@ TEST(TankSet, EvaluateAllocatesNothing) {
   const fh::TankSet set = fd150_tanks();
   ASSERT_EQ(set.size(), 32u);
   fh::TankSetWorkspace workspace(set);
-  Eigen::VectorXd volumes(32);
-  for (Eigen::Index i = 0; i < 32; ++i) {
-    const double capacity = set[static_cast<std::size_t>(i)].capacity();
-    volumes[i] = i % 8 == 0 ? 0.0 : i % 8 == 1 ? capacity : capacity * (i % 8) / 8.5;
-  }
+  const Eigen::VectorXd volumes = fd150_test_volumes(set);
   const fh::FloatingPose pose{-3.0, radians_from_degrees(2.0), radians_from_degrees(0.5)};
   fh::evaluate_tanks(set, pose, volumes, workspace);  // warm-up
 #if FLOATDOCK_COUNT_ALLOCATIONS
@@ -518,6 +527,40 @@ TEST(TankSet, EvaluateAllocatesNothing) {
 #else
   GTEST_SKIP() << "allocation counting needs glibc";
 #endif
+  }
+
+// The hull half of a residual evaluation: the slabs of FD150 (stations at the tank bulkheads and
+// every 2.5 m), clipped at a heeled, trimmed and deflected pose, allocate nothing either.
+TEST(HullSlabs, EvaluateAllocatesNothing) {
+  std::vector<double> stations;
+  for (double x = 2.5; x < 150.0; x += 2.5) stations.push_back(x);
+  for (int k = 1; k < 8; ++k) stations.push_back(18.75 * k);
+  const auto sections =
+      fg::build_hull_sections(fg::u_dock_hull(150.0, 40.0, 4.5, 4.0, 16.0), stations);
+  fh::HullWorkspace workspace(sections);
+  const fh::FloatingPose pose{-8.0, radians_from_degrees(1.5), radians_from_degrees(0.3)};
+  const Eigen::VectorXd offsets = Eigen::VectorXd::LinSpaced(
+      static_cast<Eigen::Index>(sections.stations.size()), 0.0, 0.05);
+  fh::evaluate_hull(sections, pose, offsets, workspace);  // warm-up
+#if FLOATDOCK_COUNT_ALLOCATIONS
+  g_allocations = 0;
+  g_counting = true;
+  for (int repeat = 0; repeat < 10; ++repeat) {
+    fh::evaluate_hull(sections, pose, offsets, workspace);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+#else
+  GTEST_SKIP() << "allocation counting needs glibc";
+#endif
+}
+
+TEST(TankSet, EvaluateTotalsAreTheStatesSums) {
+  const fh::TankSet set = fd150_tanks();
+  fh::TankSetWorkspace workspace(set);
+  const Eigen::VectorXd volumes = fd150_test_volumes(set);
+  const fh::FloatingPose pose{-3.0, radians_from_degrees(2.0), radians_from_degrees(0.5)};
+  fh::evaluate_tanks(set, pose, volumes, workspace);
   // The totals are the states' sums.
   double mass = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
