@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['CriterionResult', 'DockDecks', 'DockRuleLimits', 'Environment', 'EquilibriumResult', 'HeightMap', 'Hull', 'HullSections', 'HydrostaticProperties', 'InputError', 'MeshError', 'Tank', 'TankSet', 'TankState', 'check_dock_criteria', 'cross_curves', 'dock_freeboards', 'equilibrium', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hydrostatics', 'rotation_from_heel_trim_yaw', 'sounding_table', 'tank_states']
+__all__: list[str] = ['BeamModel', 'BeamResult', 'BeamSolver', 'CatenarySolution', 'CriterionResult', 'DockDecks', 'DockRuleLimits', 'DockVesselLinks', 'Environment', 'EquilibriumResult', 'FrictionLaw', 'HeightMap', 'Hull', 'HullSections', 'HydrostaticProperties', 'InputError', 'LinkKind', 'LinkSpec', 'MeshError', 'MooringLineSet', 'MooringLoad', 'NetworkInputs', 'NetworkOptions', 'NetworkSpec', 'NodeKind', 'NodeSpec', 'PipeNetwork', 'Plate', 'SectionProperties', 'SteadyOptions', 'SteadyReport', 'SteadySolution', 'SteadySolver', 'SteadyStatus', 'Tank', 'TankSet', 'TankState', 'boundary_inflows', 'build_pipe_network', 'catenary', 'check_dock_criteria', 'cross_curves', 'darcy_friction_factor', 'dock_freeboards', 'equilibrium', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hydrostatics', 'initial_state', 'network_boundary_jacobian', 'network_jacobian', 'network_residual', 'node_heads', 'pump_heads', 'rotation_from_heel_trim_yaw', 'section_properties_from_plates', 'solve_steady', 'sounding_table', 'tank_states']
 class InputError(ValueError):
     """
     Bad input: the message names the field, the value and what was expected.
@@ -534,6 +534,1023 @@ class EquilibriumResult:
         """
         Trim (deg, + = bow down).
         """
+class NodeKind:
+    """
+    What a network node is.
+    
+    Members:
+    
+      junction
+    
+      tank
+    
+      sea_chest
+    
+      outlet
+    """
+    __members__: typing.ClassVar[dict[str, NodeKind]]
+    junction: typing.ClassVar[NodeKind]
+    outlet: typing.ClassVar[NodeKind]
+    sea_chest: typing.ClassVar[NodeKind]
+    tank: typing.ClassVar[NodeKind]
+    @typing.overload
+    def __eq__(self, other: NodeKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: NodeKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class LinkKind:
+    """
+    What a network link is.
+    
+    Members:
+    
+      pipe
+    
+      valve
+    
+      check_valve
+    
+      pump
+    
+      orifice
+    """
+    __members__: typing.ClassVar[dict[str, LinkKind]]
+    check_valve: typing.ClassVar[LinkKind]
+    orifice: typing.ClassVar[LinkKind]
+    pipe: typing.ClassVar[LinkKind]
+    pump: typing.ClassVar[LinkKind]
+    valve: typing.ClassVar[LinkKind]
+    @typing.overload
+    def __eq__(self, other: LinkKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: LinkKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class FrictionLaw:
+    """
+    Turbulent friction-factor formula of the pipes.
+    
+    Members:
+    
+      colebrook_white
+    
+      swamee_jain
+    """
+    __members__: typing.ClassVar[dict[str, FrictionLaw]]
+    colebrook_white: typing.ClassVar[FrictionLaw]
+    swamee_jain: typing.ClassVar[FrictionLaw]
+    @typing.overload
+    def __eq__(self, other: FrictionLaw) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FrictionLaw) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SteadyStatus:
+    """
+    Outcome of a steady network solve.
+    
+    Members:
+    
+      converged
+    
+      max_iterations
+    
+      singular
+    
+      line_search_failed
+    """
+    __members__: typing.ClassVar[dict[str, SteadyStatus]]
+    converged: typing.ClassVar[SteadyStatus]
+    line_search_failed: typing.ClassVar[SteadyStatus]
+    max_iterations: typing.ClassVar[SteadyStatus]
+    singular: typing.ClassVar[SteadyStatus]
+    @typing.overload
+    def __eq__(self, other: SteadyStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: SteadyStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class NodeSpec:
+    """
+    A node of a network description.
+    """
+    kind: NodeKind
+    name: str
+    def __init__(self, name: str, kind: NodeKind = ...) -> None:
+        ...
+class LinkSpec:
+    """
+    A link of a network description (SI units; valve openings in degrees).
+    """
+    kind: LinkKind
+    name: str
+    def __init__(self) -> None:
+        ...
+    @property
+    def area(self) -> float:
+        """
+        orifice nominal area, m²
+        """
+    @area.setter
+    def area(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def diameter(self) -> float:
+        """
+        m
+        """
+    @diameter.setter
+    def diameter(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def discharge_coefficient(self) -> float:
+        """
+        orifice C_d
+        """
+    @discharge_coefficient.setter
+    def discharge_coefficient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def from_node(self) -> str:
+        """
+        upstream node (positive flow from → to)
+        """
+    @from_node.setter
+    def from_node(self, arg0: str) -> None:
+        ...
+    @property
+    def head_linear(self) -> float:
+        """
+        pump a1, s/m²
+        """
+    @head_linear.setter
+    def head_linear(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def head_quadratic(self) -> float:
+        """
+        pump a2, s²/m⁵ (< 0)
+        """
+    @head_quadratic.setter
+    def head_quadratic(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def length(self) -> float:
+        """
+        m
+        """
+    @length.setter
+    def length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def loss_coefficient(self) -> float:
+        """
+        K
+        """
+    @loss_coefficient.setter
+    def loss_coefficient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rated_flow(self) -> float:
+        """
+        pump rated flow, m³/s
+        """
+    @rated_flow.setter
+    def rated_flow(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def roughness(self) -> float:
+        """
+        m
+        """
+    @roughness.setter
+    def roughness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def shutoff_head(self) -> float:
+        """
+        pump H0, m
+        """
+    @shutoff_head.setter
+    def shutoff_head(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def to_node(self) -> str:
+        """
+        downstream node
+        """
+    @to_node.setter
+    def to_node(self, arg0: str) -> None:
+        ...
+    @property
+    def valve_loss_coefficient(self) -> list[float]:
+        """
+        K at each table opening
+        """
+    @valve_loss_coefficient.setter
+    def valve_loss_coefficient(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def valve_opening(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        valve table openings, deg (90 = fully open)
+        """
+    @valve_opening.setter
+    def valve_opening(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+class NetworkOptions:
+    """
+    Constants and regularisation of the laws.
+    """
+    friction_law: FrictionLaw
+    def __init__(self) -> None:
+        ...
+    @property
+    def check_valve_band(self) -> float:
+        """
+        m
+        """
+    @check_valve_band.setter
+    def check_valve_band(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def closed_link_conductance(self) -> float:
+        """
+        m²/s
+        """
+    @closed_link_conductance.setter
+    def closed_link_conductance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def g(self) -> float:
+        """
+        m/s²
+        """
+    @g.setter
+    def g(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gate_band(self) -> float:
+        """
+        m
+        """
+    @gate_band.setter
+    def gate_band(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kinematic_viscosity(self) -> float:
+        """
+        m²/s
+        """
+    @kinematic_viscosity.setter
+    def kinematic_viscosity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def regularisation_velocity(self) -> float:
+        """
+        m/s
+        """
+    @regularisation_velocity.setter
+    def regularisation_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class NetworkSpec:
+    """
+    Nodes, links and options of a network.
+    """
+    options: NetworkOptions
+    def __init__(self) -> None:
+        ...
+    @property
+    def links(self) -> list[LinkSpec]:
+        ...
+    @links.setter
+    def links(self, arg0: collections.abc.Sequence[LinkSpec]) -> None:
+        ...
+    @property
+    def nodes(self) -> list[NodeSpec]:
+        ...
+    @nodes.setter
+    def nodes(self, arg0: collections.abc.Sequence[NodeSpec]) -> None:
+        ...
+class PipeNetwork:
+    """
+    The immutable network model (build with build_pipe_network).
+    """
+    def link_index(self, name: str) -> int:
+        ...
+    def node_index(self, name: str) -> int:
+        ...
+    @property
+    def boundary_column_starts(self) -> list[int]:
+        ...
+    @property
+    def boundary_count(self) -> int:
+        ...
+    @property
+    def boundary_names(self) -> list[str]:
+        ...
+    @property
+    def boundary_row_indices(self) -> list[int]:
+        ...
+    @property
+    def column_starts(self) -> list[int]:
+        ...
+    @property
+    def junction_count(self) -> int:
+        ...
+    @property
+    def junction_names(self) -> list[str]:
+        ...
+    @property
+    def link_count(self) -> int:
+        ...
+    @property
+    def link_kinds(self) -> list[LinkKind]:
+        ...
+    @property
+    def link_names(self) -> list[str]:
+        ...
+    @property
+    def node_count(self) -> int:
+        ...
+    @property
+    def node_kinds(self) -> list[NodeKind]:
+        ...
+    @property
+    def node_names(self) -> list[str]:
+        ...
+    @property
+    def options(self) -> NetworkOptions:
+        ...
+    @property
+    def orifice_names(self) -> list[str]:
+        ...
+    @property
+    def pump_names(self) -> list[str]:
+        ...
+    @property
+    def row_indices(self) -> list[int]:
+        ...
+    @property
+    def state_size(self) -> int:
+        ...
+    @property
+    def valve_names(self) -> list[str]:
+        ...
+class NetworkInputs:
+    """
+    Inputs of one evaluation: boundary heads (m, earth frame), in/out flow factors [0, 1], valve openings (deg), pump speeds, orifice areas (m²), malfunctions.
+    """
+    power_loss: bool
+    def __init__(self, network: PipeNetwork) -> None:
+        ...
+    def check(self, network: PipeNetwork) -> None:
+        """
+        Raise ValueError unless the inputs fit the network.
+        """
+    @property
+    def boundary_head(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @boundary_head.setter
+    def boundary_head(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def inflow_factor(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @inflow_factor.setter
+    def inflow_factor(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def orifice_area(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @orifice_area.setter
+    def orifice_area(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def outflow_factor(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @outflow_factor.setter
+    def outflow_factor(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def pump_failed(self) -> list[bool]:
+        ...
+    @pump_failed.setter
+    def pump_failed(self, arg0: collections.abc.Sequence[bool]) -> None:
+        ...
+    @property
+    def pump_speed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @pump_speed.setter
+    def pump_speed(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def valve_opening(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        commanded openings, deg (0 closed, 90 open)
+        """
+    @valve_opening.setter
+    def valve_opening(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def valve_stuck(self) -> list[bool]:
+        ...
+    @valve_stuck.setter
+    def valve_stuck(self, arg0: collections.abc.Sequence[bool]) -> None:
+        ...
+    @property
+    def valve_stuck_opening(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        openings of stuck valves, deg
+        """
+    @valve_stuck_opening.setter
+    def valve_stuck_opening(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+class SteadyOptions:
+    """
+    Controls of the steady Newton solve.
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def continuity_scale(self) -> float:
+        """
+        s/m²
+        """
+    @continuity_scale.setter
+    def continuity_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_iterations(self) -> int:
+        ...
+    @max_iterations.setter
+    def max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tolerance(self) -> float:
+        """
+        on the scaled residual, m
+        """
+    @tolerance.setter
+    def tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SteadyReport:
+    """
+    Report of a steady solve.
+    """
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def residual_norm(self) -> float:
+        ...
+    @property
+    def status(self) -> SteadyStatus:
+        ...
+class SteadySolution:
+    """
+    A steady report and the state [Q; h].
+    """
+    @property
+    def report(self) -> SteadyReport:
+        ...
+    @property
+    def state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+class SteadySolver:
+    """
+    Newton solver bound to a network (keeps its factorisation).
+    """
+    def __init__(self, network: PipeNetwork) -> None:
+        ...
+    def solve(self, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], options: SteadyOptions = ...) -> SteadySolution:
+        """
+        Solve from `state` (warm start); returns a SteadySolution.
+        """
+class CatenarySolution:
+    """
+    The solution of one elastic catenary line (fd.catenary).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def anchor_h(self) -> float:
+        """
+        Horizontal tension at the anchor, toward the fairlead (N).
+        """
+    @property
+    def anchor_tension(self) -> float:
+        """
+        Tension magnitude at the anchor (N).
+        """
+    @property
+    def anchor_uplift_angle(self) -> float:
+        """
+        Angle of the line above the seabed at the anchor (deg).
+        """
+    @property
+    def anchor_v(self) -> float:
+        """
+        Vertical tension at the anchor, upward (N).
+        """
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def fairlead_h(self) -> float:
+        """
+        Horizontal tension at the fairlead, toward the anchor (N).
+        """
+    @property
+    def fairlead_tension(self) -> float:
+        """
+        Tension magnitude at the fairlead (N).
+        """
+    @property
+    def fairlead_v(self) -> float:
+        """
+        Vertical tension at the fairlead, downward (N).
+        """
+    @property
+    def iterations(self) -> int:
+        """
+        Newton iterations (0 for a closed form).
+        """
+    @property
+    def message(self) -> str:
+        """
+        A sentence on the status.
+        """
+    @property
+    def profile(self) -> str:
+        """
+        'suspended', 'touchdown', 'touchdown_anchor_slack', 'hanging_slack', 'vertical', 'on_seabed', 'straight' or 'none'.
+        """
+    @property
+    def residual(self) -> float:
+        """
+        Largest geometric residual at the solution (m).
+        """
+    @property
+    def seabed_length(self) -> float:
+        """
+        Unstretched length lying on the seabed (m).
+        """
+    @property
+    def status(self) -> str:
+        """
+        'converged', 'too_short', 'max_iterations' or 'no_solution'.
+        """
+    @property
+    def stiffness(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        2×2 d(fairlead_h, fairlead_v)/d(span_x, span_z) (N/m).
+        """
+class MooringLoad:
+    """
+    The load of a body's mooring lines at one pose (earth frame W).
+    """
+    @property
+    def anchor_tension(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Anchor tension (N).
+        """
+    @property
+    def anchor_uplift_angle(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Uplift angle at the anchor (deg).
+        """
+    @property
+    def fairlead_h(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Horizontal fairlead tension (N).
+        """
+    @property
+    def fairlead_position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n, 3) fairlead positions in W (m).
+        """
+    @property
+    def fairlead_v(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Vertical fairlead tension (N).
+        """
+    @property
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Force on the body (N), in W.
+        """
+    @property
+    def line_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n, 3) force of each line on the body (N), in W.
+        """
+    @property
+    def lines_not_converged(self) -> int:
+        ...
+    @property
+    def profile(self) -> list[str]:
+        """
+        Per-line profile.
+        """
+    @property
+    def seabed_length(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Length on the seabed (m).
+        """
+    @property
+    def span_x(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Horizontal fairlead–anchor distance (m).
+        """
+    @property
+    def span_z(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Fairlead height above the anchor (m).
+        """
+    @property
+    def status(self) -> list[str]:
+        """
+        Per-line status.
+        """
+    @property
+    def stiffness(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+        """
+        6×6 −d(force, torque)/d(translation, rotation vector), in W (N/m, N, N·m/rad).
+        """
+    @property
+    def tension(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Fairlead tension per line (N).
+        """
+    @property
+    def torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Torque about the body origin (N·m), in W.
+        """
+class MooringLineSet:
+    """
+    A body's catenary lines: anchors in the earth frame, fairleads in the body frame. Keeps each line's last solution as the warm start of the next evaluate().
+    """
+    def __init__(self, names: collections.abc.Sequence[str], anchors: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], fairleads: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], *, length: typing.Any, ea: typing.Any, weight: typing.Any, seabed_friction: typing.Any = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-11, max_iterations: typing.SupportsInt | typing.SupportsIndex = 60, max_strain: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+        """
+        names: line names; anchors: (n, 3) p_WA_W (m); fairleads: (n, 3) p_BF_B (m); length (m), ea (N), weight (N/m, submerged), seabed_friction: one value or one per line.
+        """
+    def evaluate(self, position: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0, *, warm_start: bool = True) -> MooringLoad:
+        """
+        Load of the lines with the body origin at `position` (earth frame, m) and heel, trim, yaw (deg; R_WB = R_z(yaw) R_y(trim) R_x(heel)).
+        """
+    @property
+    def names(self) -> list[str]:
+        ...
+class DockVesselLinks:
+    """
+    Ropes (tension-only, pretension, optional constant-tension winch) and fenders (compression-only) between dock and vessel.
+    """
+    def __init__(self, ropes: collections.abc.Sequence[dict], fenders: collections.abc.Sequence[dict], *, reference_vessel_origin: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        """
+        ropes: dicts name, vessel_point (vessel frame, m), dock_point (dock frame, m), ea (N), pretension (N, at the reference pose), optional winch_tension (N); fenders: dicts name, position, normal (toward the vessel), thickness (m), stiffness (N/m) in the dock frame, vessel_point, vessel_normal (outward) of the vessel's side plane in the vessel frame; reference_vessel_origin: the vessel origin in the dock frame (m) at which the ropes carry their pretension (vessel axes parallel to the dock's).
+        """
+    def evaluate(self, *, dock_position: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dock_heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, dock_trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, dock_yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0, vessel_position: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], vessel_heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, vessel_trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, vessel_yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict:
+        """
+        Loads at the poses (earth-frame origins, m; angles in deg): a dict of dock_force, dock_torque (about the dock origin), vessel_force, vessel_torque (about the vessel origin), all in W (N, N·m), and per-rope tension/length, per-fender compression/force.
+        """
+class Plate:
+    """
+    A longitudinal plate of the girder section (body-frame section plane, m).
+    """
+    def __init__(self, *, thickness: typing.SupportsFloat | typing.SupportsIndex, width: typing.SupportsFloat | typing.SupportsIndex, orientation: str, y: typing.SupportsFloat | typing.SupportsIndex = 0.0, z: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        thickness t, width w (m); orientation 'horizontal' (width along y) or 'vertical' (width along z); centre (y, z) (m).
+        """
+    @property
+    def orientation(self) -> str:
+        ...
+    @property
+    def thickness(self) -> float:
+        """
+        t (m).
+        """
+    @property
+    def width(self) -> float:
+        """
+        w (m).
+        """
+    @property
+    def y(self) -> float:
+        """
+        Centre y (m, + port).
+        """
+    @property
+    def z(self) -> float:
+        """
+        Centre z (m, up from the keel).
+        """
+class SectionProperties:
+    """
+    Girder section properties (SI): E, G (Pa), area (m²), neutral_axis_z (m), second_moment I (m⁴), shear_area kA (m²), section moduli at deck and bottom (m³).
+    """
+    def __init__(self, *, youngs_modulus: typing.SupportsFloat | typing.SupportsIndex, shear_modulus: typing.SupportsFloat | typing.SupportsIndex, area: typing.SupportsFloat | typing.SupportsIndex, neutral_axis_z: typing.SupportsFloat | typing.SupportsIndex, second_moment: typing.SupportsFloat | typing.SupportsIndex, shear_area: typing.SupportsFloat | typing.SupportsIndex, section_modulus_deck: typing.SupportsFloat | typing.SupportsIndex, section_modulus_bottom: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Properties given directly (validated: finite, > 0 except neutral_axis_z).
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def area(self) -> float:
+        """
+        A (m²).
+        """
+    @property
+    def bending_stiffness(self) -> float:
+        """
+        E I (N·m²).
+        """
+    @property
+    def neutral_axis_z(self) -> float:
+        """
+        z_NA (m).
+        """
+    @property
+    def second_moment(self) -> float:
+        """
+        I about NA (m⁴).
+        """
+    @property
+    def section_modulus_bottom(self) -> float:
+        """
+        (m³).
+        """
+    @property
+    def section_modulus_deck(self) -> float:
+        """
+        (m³).
+        """
+    @property
+    def shear_area(self) -> float:
+        """
+        k A (m²).
+        """
+    @property
+    def shear_modulus(self) -> float:
+        """
+        G (Pa).
+        """
+    @property
+    def shear_stiffness(self) -> float:
+        """
+        G k A (N).
+        """
+    @property
+    def youngs_modulus(self) -> float:
+        """
+        E (Pa).
+        """
+class BeamModel:
+    """
+    Timoshenko beam FE model of the girder: nodes at the stations (body x, m), sections per element, optional Winkler foundation (N/m²).
+    """
+    def __init__(self, stations: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], sections: typing.Any, *, foundation_stiffness: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, support: str = 'chord', theory: str = 'timoshenko') -> None:
+        """
+        stations x_0 < … < x_n (m); sections: one SectionProperties or one per element; foundation_stiffness k (N/m², scalar array of 1 or one per element); support 'chord' (w = 0 at both ends), 'clamped' (w = θ = 0 at x_0) or 'foundation'; theory 'timoshenko' or 'euler_bernoulli'.
+        """
+    @property
+    def element_count(self) -> int:
+        ...
+    @property
+    def foundation_stiffness(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        k per element (N/m²).
+        """
+    @property
+    def node_count(self) -> int:
+        ...
+    @property
+    def sections(self) -> list[SectionProperties]:
+        ...
+    @property
+    def stations(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Node positions (m).
+        """
+    @property
+    def support(self) -> str:
+        ...
+    @property
+    def theory(self) -> str:
+        ...
+class BeamResult:
+    """
+    Results at the stations: deflection, chord_deflection (m, + up), rotation (rad), shear_force (N), bending_moment (N·m, sagging +), their element-force checks, stress_deck and stress_bottom (Pa, tension +), reactions, relief accelerations, maxima.
+    """
+    @property
+    def bending_moment(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def bending_moment_from_elements(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def chord_deflection(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def deflection(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def max_chord_deflection(self) -> float:
+        ...
+    @property
+    def max_chord_deflection_x(self) -> float:
+        ...
+    @property
+    def max_hogging_moment(self) -> float:
+        ...
+    @property
+    def max_hogging_x(self) -> float:
+        ...
+    @property
+    def max_sagging_moment(self) -> float:
+        ...
+    @property
+    def max_sagging_x(self) -> float:
+        ...
+    @property
+    def net_force(self) -> float:
+        ...
+    @property
+    def net_moment(self) -> float:
+        ...
+    @property
+    def reactions(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def relief_acceleration(self) -> float:
+        ...
+    @property
+    def relief_angular_acceleration(self) -> float:
+        ...
+    @property
+    def rotation(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def shear_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def shear_force_from_elements(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def stress_bottom(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def stress_deck(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+class BeamSolver:
+    """
+    The factorised beam (CHOLMOD, factorised once; re-solved per load set; refactorize() when properties change).
+    """
+    def __init__(self, model: BeamModel) -> None:
+        ...
+    def refactorize(self, model: BeamModel) -> str:
+        """
+        Replace the model and refactorise; returns the status name.
+        """
+    def solve(self, *, distributed: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, point_positions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, point_forces: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, mass_per_length: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, inertia_relief: str = 'none') -> BeamResult:
+        """
+        Solve for a load set: distributed q per element (N/m, + up), point loads at point_positions (m) of point_forces (N, + up), mass_per_length per element (kg/m, for inertia_relief='rigid_body'). Returns a BeamResult.
+        """
+    @property
+    def analysis_count(self) -> int:
+        ...
+    @property
+    def factorization_count(self) -> int:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def model(self) -> BeamModel:
+        ...
+    @property
+    def status(self) -> str:
+        ...
 def _curves_of_form(hull: typing.Any, drafts: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> dict:
     """
     Upright hydrostatics at each draught (m) as a dict of arrays (SI units; tpc in kg/cm, mctc in kg·m/cm).
@@ -542,6 +1559,29 @@ def _gz_curve(hull: typing.Any, mass: typing.SupportsFloat | typing.SupportsInde
     """
     Righting levers at the given heels (deg): a dict of arrays 'heel' (deg), 'gz' (m), 'kn' (m), 'draft' (m), 'trim' (deg), 'converged'.
     """
+def boundary_inflows(network: PipeNetwork, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    Net inflow into each boundary node, m³/s (+ into the tank / sea).
+    """
+def build_pipe_network(spec: NetworkSpec) -> PipeNetwork:
+    """
+    Validate a NetworkSpec and build the model (InputError → ValueError on bad input).
+    """
+def catenary(span_x: typing.SupportsFloat | typing.SupportsIndex, span_z: typing.SupportsFloat | typing.SupportsIndex, length: typing.SupportsFloat | typing.SupportsIndex, ea: typing.SupportsFloat | typing.SupportsIndex, weight: typing.SupportsFloat | typing.SupportsIndex, *, seabed_friction: typing.SupportsFloat | typing.SupportsIndex = 0.0, previous: CatenarySolution = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-11, max_iterations: typing.SupportsInt | typing.SupportsIndex = 60, max_strain: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> CatenarySolution:
+    """
+    Elastic catenary of one mooring line anchored on a flat seabed (PHYSICS.md §3).
+    
+    Parameters: span_x, span_z — horizontal distance and height of the fairlead above the anchor
+    (m, >= 0); length — unstretched length (m); ea — axial stiffness EA (N; inf = inextensible);
+    weight — submerged weight per length (N/m; < 0 buoyant, 0 weightless); seabed_friction — C_B;
+    previous — a CatenarySolution to warm-start from; tolerance — residual tolerance relative to the
+    length; max_iterations — Newton iterations per initial guess; max_strain — largest chord strain
+    d/length − 1 before the status 'too_short'.
+    
+    Returns a CatenarySolution: fairlead_h, fairlead_v (N, horizontal toward the anchor, vertical
+    downward), anchor_h, anchor_v, seabed_length (m), stiffness (2×2, N/m), status, message.
+    Numerical outcomes are statuses; bad input raises floatdock.InputError (a ValueError).
+    """
 def check_dock_criteria(decks: DockDecks, conditions: collections.abc.Sequence[dict], limits: DockRuleLimits = ...) -> list[CriterionResult]:
     """
     Class-rule checks (PHYSICS.md §8). `conditions`: dicts with 'condition' ('maximum_submergence', 'blocks_just_immersed' or 'working'), 'gm_t', 'gm_l' (free-surface corrected, m), 'draft' (m) and optionally 'heel', 'trim' (deg). Returns a list of CriterionResult.
@@ -549,6 +1589,10 @@ def check_dock_criteria(decks: DockDecks, conditions: collections.abc.Sequence[d
 def cross_curves(hull: typing.Any, displacements: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], heels: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, lcg: typing.SupportsFloat | typing.SupportsIndex, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """
     Cross curves: KN (m) with free trim, shape (len(displacements), len(heels)); displacements in kg, heels in degrees, the centre of gravity on the keel at body x = lcg (m). NaN where there is no balance.
+    """
+def darcy_friction_factor(reynolds: typing.SupportsFloat | typing.SupportsIndex, relative_roughness: typing.SupportsFloat | typing.SupportsIndex, law: FrictionLaw = ...) -> float:
+    """
+    Darcy friction factor f(Re, ε/D): laminar 64/Re, C¹ transition, turbulent law.
     """
 def dock_freeboards(decks: DockDecks, draft: typing.SupportsFloat | typing.SupportsIndex, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict:
     """
@@ -576,9 +1620,41 @@ def hydrostatics(hull: Hull, draft: typing.SupportsFloat | typing.SupportsIndex,
     """
     Exact hydrostatics at a pose: `draft` is the mark reading at x = L/2 on the centreline (m), heel and trim in degrees (heel + = starboard down, trim + = bow down). `station_offsets` (m, one per station) deflect a HullSections vertically.
     """
+def initial_state(network: PipeNetwork, inputs: NetworkInputs) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    A cold starting state [Q; h].
+    """
+def network_boundary_jacobian(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    ∂r/∂(boundary heads) in the order of boundary_column_starts / boundary_row_indices.
+    """
+def network_jacobian(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    Jacobian values in the order of network.column_starts / row_indices (CSC).
+    """
+def network_residual(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    Residual rows [links; junctions] at state [Q; h].
+    """
+def node_heads(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    Head at every node, m.
+    """
+def pump_heads(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    Pump heads H(Q, n), m.
+    """
 def rotation_from_heel_trim_yaw(heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
     """
     Body-to-earth rotation R_WB = Rz(yaw) Ry(trim) Rx(heel), angles in degrees: heel positive = starboard down, trim positive = bow down. Returns a 3×3 array.
+    """
+def section_properties_from_plates(plates: typing.Any, youngs_modulus: typing.SupportsFloat | typing.SupportsIndex, poisson_ratio: typing.SupportsFloat | typing.SupportsIndex) -> SectionProperties:
+    """
+    Section properties of a plate section (parallel-axis sums, webs as shear area). plates: a list of floatdock.Plate or dicts {thickness, width, orientation, y, z}, or a dict of equal-length columns; youngs_modulus (Pa), poisson_ratio.
+    """
+def solve_steady(network: PipeNetwork, inputs: NetworkInputs, initial_state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, options: SteadyOptions = ...) -> SteadySolution:
+    """
+    One-shot steady solve (cold start from initial_state() when none is given).
     """
 def sounding_table(tank: Tank, num_levels: typing.SupportsInt | typing.SupportsIndex = 21) -> dict:
     """

@@ -2,3 +2,5 @@
 # The CHOLMOD adapter: the only file that sees cholmod.h (ARCHITECTURE.md, "narrow adapters").
 floatdock_add_adapter(floatdock_cholmod_adapter SOURCES sparse_cholesky_cholmod.cpp
                       LIBRARIES CHOLMOD::CHOLMOD)
+# The girder's section properties and Timoshenko beam FE (uses SparseCholesky, not CHOLMOD).
+target_sources(floatdock_core PRIVATE beam_model.cpp section_properties.cpp)

@@ -1,2 +1,2 @@
 # GoogleTest suite of the structure area.
-floatdock_add_test(structure_test sparse_cholesky_test.cpp)
+floatdock_add_test(structure_test sparse_cholesky_test.cpp beam_section_test.cpp beam_model_test.cpp)

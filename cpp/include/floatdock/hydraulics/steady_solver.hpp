@@ -1,0 +1,79 @@
+#pragma once
+/// @file steady_solver.hpp
+/// Standalone steady solve of the network for given inputs: Newton's method on the rows of
+/// pipe_network.hpp with the analytic sparse Jacobian (Eigen SparseLU, pattern analysed once)
+/// and a backtracking (Armijo) line search on ½‖W r‖² (Dennis & Schnabel, "Numerical Methods
+/// for Unconstrained Optimization and Nonlinear Equations", 1983, §6.3), W scaling the
+/// continuity rows by `continuity_scale` so that head and flow rows weigh alike.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "floatdock/hydraulics/pipe_network.hpp"
+
+namespace floatdock::hydraulics {
+
+/// Outcome of a steady solve.
+enum class SteadyStatus {
+  kConverged,          ///< ‖W r‖∞ ≤ tolerance
+  kMaxIterations,      ///< not converged in max_iterations
+  kSingular,           ///< the Jacobian could not be factorised
+  kLineSearchFailed,   ///< no decrease of the merit function along the Newton step
+};
+
+/// Controls of the steady solve.
+struct SteadyOptions {
+  int max_iterations = 100;        ///< Newton iterations (> 0)
+  double tolerance = 1e-10;        ///< on ‖W r‖∞: metres of head (link rows)
+  double continuity_scale = 100.0; ///< W of the junction rows, s/m² (m of head per m³/s)
+};
+
+/// Report of a steady solve.
+struct SteadyReport {
+  SteadyStatus status = SteadyStatus::kMaxIterations;  ///< outcome
+  std::string message;        ///< human-readable outcome
+  int iterations = 0;         ///< Newton iterations done
+  double residual_norm = 0.0; ///< final ‖W r‖∞
+};
+
+/// A report with the solution state [Q; h].
+struct SteadySolution {
+  SteadyReport report;    ///< outcome
+  Eigen::VectorXd state;  ///< [Q; h] at the end
+};
+
+/// A Newton solver bound to one network (it owns the factorisation and buffers; the model must
+/// outlive it). Warm starts: pass the previous solution as x.
+class SteadySolver {
+ public:
+  /// Binds to `network` and analyses its Jacobian pattern.
+  explicit SteadySolver(const PipeNetwork& network);
+  ~SteadySolver();
+  SteadySolver(SteadySolver&&) noexcept;
+  SteadySolver& operator=(SteadySolver&&) noexcept;
+  SteadySolver(const SteadySolver&) = delete;
+  SteadySolver& operator=(const SteadySolver&) = delete;
+
+  /// Solves r(x) = 0 for `inputs` from the guess x (size state_size()), which is overwritten by
+  /// the last iterate. Inputs are checked (InputError); numerical failure is a status.
+  SteadyReport solve(const NetworkInputs& inputs, Eigen::Ref<Eigen::VectorXd> x,
+                     const SteadyOptions& options = {});
+
+  /// The network it is bound to.
+  const PipeNetwork& network() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One-shot solve from `initial` (empty: `initial_state`).
+SteadySolution solve_steady(const PipeNetwork& network, const NetworkInputs& inputs,
+                            const Eigen::VectorXd& initial = Eigen::VectorXd(),
+                            const SteadyOptions& options = {});
+
+/// Text of a status ("converged", "max_iterations", "singular", "line_search_failed").
+const char* to_string(SteadyStatus status);
+
+}  // namespace floatdock::hydraulics
