@@ -6,8 +6,10 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(_core NO_EXTRAS
   module.cpp
   bind_core.cpp
+  bind_dynamics.cpp
   bind_geometry.cpp
   bind_hydraulics.cpp
+  bind_hydrodynamics.cpp
   bind_hydrostatics.cpp
   bind_mooring.cpp
   bind_structure.cpp)

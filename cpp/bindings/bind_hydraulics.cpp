@@ -279,7 +279,11 @@ void bind_hydraulics(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("max_iterations", &SteadyOptions::max_iterations)
       .def_readwrite("tolerance", &SteadyOptions::tolerance, "on the scaled residual, m")
-      .def_readwrite("continuity_scale", &SteadyOptions::continuity_scale, "s/m²");
+      .def_readwrite("continuity_scale", &SteadyOptions::continuity_scale, "s/m²")
+      .def_readwrite("flow_tolerance", &SteadyOptions::flow_tolerance,
+                     "on the estimated flow error, relative to |Q| + Q_ε")
+      .def_readwrite("head_tolerance", &SteadyOptions::head_tolerance,
+                     "on the estimated head error, m");
   py::class_<SteadyReport>(m, "SteadyReport", "Report of a steady solve.")
       .def_readonly("status", &SteadyReport::status)
       .def_readonly("message", &SteadyReport::message)

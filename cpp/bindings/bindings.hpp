@@ -9,4 +9,6 @@ void bind_hydrostatics(pybind11::module_& m);
 void bind_hydraulics(pybind11::module_& m);
 void bind_mooring(pybind11::module_& m);
 void bind_structure(pybind11::module_& m);
+void bind_dynamics(pybind11::module_& m);
+void bind_hydrodynamics(pybind11::module_& m);
 }  // namespace floatdock::bindings

@@ -9,4 +9,6 @@ PYBIND11_MODULE(_core, m) {
   floatdock::bindings::bind_hydraulics(m);
   floatdock::bindings::bind_mooring(m);
   floatdock::bindings::bind_structure(m);
+  floatdock::bindings::bind_dynamics(m);
+  floatdock::bindings::bind_hydrodynamics(m);
 }
