@@ -14,9 +14,10 @@ def test_readme_python_example_runs() -> None:
     blocks = re.findall(r"```python\n(.*?)```", text, re.S)
     assert blocks, "README.md has no Python example"
     cwd = os.getcwd()
+    namespace: dict[str, object] = {}  # the blocks build on each other, as a reader's session
     try:
         os.chdir(ROOT)
         for block in blocks:
-            exec(compile(block, "README.md", "exec"), {})  # our own README, trusted
+            exec(compile(block, "README.md", "exec"), namespace)  # our own README, trusted
     finally:
         os.chdir(cwd)
