@@ -3,10 +3,13 @@
 Case: FD150 fixed at 11.7 m draught, full tanks, all tank valves open, flooding valves and
 cross-overs closed, four pumps running (examples/fd150_pump_failure.py, "normal").
 
-- floatdock: ``SteadySolver.solve`` (Newton, analytic sparse Jacobian, SparseLU), warm-started
+- floatdock: ``SteadySolver.solve_in_place`` (Newton, analytic sparse Jacobian, the heads'
+  Schur complement by a static sparse LDLᵀ; the state array updated in place), warm-started
   from the previous solution while the tank heads move by ±1 mm between solves (what a
-  quasi-static step of the coupled simulation asks for). Python call included (inputs and state
-  conversion, the GIL release); median over repetitions of the mean time per call.
+  quasi-static step of the coupled simulation asks for). Python call included (setting the
+  heads, the GIL release); median over repetitions of the mean time per call. Also the friendly
+  ``SteadySolver.solve`` (returns a SteadySolution, copies the state), and the C++ benchmark's
+  figure when ``FLOATDOCK_BENCH_NETWORK`` names the ``bench_network`` executable.
 - EPANET 2.2 through WNTR, the same network and inputs (EPANET's D-W, i.e. Swamee–Jain; TCVs at
   the valves' K; check valves as 1 cm CV pipes with the same K; closed valves CLOSED):
   (a) ``EpanetSimulator.run_sim`` as a WNTR user calls it (writes the .inp, runs, reads the
@@ -57,24 +60,34 @@ def _median_call_time(call, repeat: int, number: int) -> float:
     return statistics.median(t / number for t in timeit.repeat(call, repeat=repeat, number=number))
 
 
-def bench_floatdock(repeat: int, number: int) -> float:
+def bench_floatdock(repeat: int, number: int) -> tuple[float, float, float]:
+    """Median µs per warm solve: (solve_in_place, solve returning a SteadySolution, iterations)."""
     _, model, inputs = _case()
     solver = _core.SteadySolver(model)
-    state = np.array(solver.solve(inputs, _core.initial_state(model, inputs)).state)
     base = np.array(inputs.boundary_head)
     tanks = np.array([kind == _core.NodeKind.tank for kind in model.node_kinds])
     is_tank = tanks[[model.node_index(n) for n in model.boundary_names]]
-    sign = [1.0]
+    heads = (base + 1e-3 * is_tank, base - 1e-3 * is_tank)
+    state = np.array(solver.solve(inputs, _core.initial_state(model, inputs)).state)
+    count = [0, 0]  # calls, Newton iterations
 
-    def call() -> None:
+    def in_place() -> None:
+        inputs.boundary_head = heads[count[0] & 1]
+        count[0] += 1
+        count[1] += solver.solve_in_place(inputs, state).iterations
+
+    def returning() -> None:
         nonlocal state
-        sign[0] = -sign[0]
-        inputs.boundary_head = base + sign[0] * 1e-3 * is_tank
-        result = solver.solve(inputs, state)
-        state = np.asarray(result.state)
+        inputs.boundary_head = heads[count[0] & 1]
+        count[0] += 1
+        state = np.asarray(solver.solve(inputs, state).state)
 
-    call()
-    return _median_call_time(call, repeat, number)
+    in_place()
+    count[:] = [0, 0]
+    fast = _median_call_time(in_place, repeat, number)
+    iterations = count[1] / count[0]
+    friendly = _median_call_time(returning, repeat, number)
+    return fast, friendly, iterations
 
 
 def _wntr_model(dock, model, inputs):
@@ -196,8 +209,21 @@ def main() -> None:
         f"FD150 network: {model.node_count} nodes, {model.link_count} links, "
         f"{model.state_size} unknowns"
     )
-    ours_time = bench_floatdock(repeat, number)
-    print(f"floatdock warm steady solve (Python call): median {ours_time * 1e6:9.1f} µs")
+    ours_time, friendly_time, iterations = bench_floatdock(repeat, number)
+    print(
+        f"floatdock warm steady solve, SteadySolver.solve_in_place (Python call): "
+        f"median {ours_time * 1e6:9.1f} µs ({iterations:.2f} Newton iterations)"
+    )
+    print(
+        f"floatdock warm steady solve, SteadySolver.solve -> SteadySolution:       "
+        f"median {friendly_time * 1e6:9.1f} µs"
+    )
+    cpp = _cpp_benchmark_time()
+    if cpp is not None:
+        print(
+            f"floatdock warm steady solve, C++ (benchmarks/cpp/bench_network):     "
+            f"median {cpp * 1e6:9.1f} µs"
+        )
     try:
         sim_time, toolkit_time, flows = bench_epanet(repeat, number)
     except ImportError:
@@ -207,14 +233,35 @@ def main() -> None:
     print(
         f"pump flows vs EPANET (Swamee–Jain, EPANET constants): max relative difference {diff:.1e}"
     )
+    print(f"EPANET toolkit warm solve (ENinitH(0)+ENrunH): median {toolkit_time * 1e6:9.1f} µs")
+    print(f"  floatdock (Python, solve_in_place) / EPANET toolkit = {ours_time / toolkit_time:.2f}")
     print(
-        f"EPANET toolkit warm solve (ENinitH(0)+ENrunH): median {toolkit_time * 1e6:9.1f} µs"
-        f"  -> floatdock / EPANET = {ours_time / toolkit_time:.2f}"
+        f"  floatdock (Python, solve)          / EPANET toolkit = "
+        f"{friendly_time / toolkit_time:.2f}"
     )
+    if cpp is not None:
+        print(f"  floatdock (C++)                    / EPANET toolkit = {cpp / toolkit_time:.2f}")
     print(
         f"WNTR EpanetSimulator.run_sim:                 median {sim_time * 1e6:9.1f} µs"
         f"  -> floatdock / WNTR = {ours_time / sim_time:.4f}"
     )
+
+
+def _cpp_benchmark_time() -> float | None:
+    """Median seconds per warm solve printed by the C++ benchmark, if it is available.
+
+    ``FLOATDOCK_BENCH_NETWORK`` names its executable (e.g. build/benchmarks/cpp/bench_network).
+    """
+    import os
+    import re
+    import subprocess
+
+    exe = os.environ.get("FLOATDOCK_BENCH_NETWORK")
+    if not exe:
+        return None
+    out = subprocess.run([exe], capture_output=True, text=True, check=True).stdout
+    match = re.search(r"median ([0-9.]+) us per solve", out)
+    return float(match.group(1)) * 1e-6 if match else None
 
 
 if __name__ == "__main__":

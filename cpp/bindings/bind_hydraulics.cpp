@@ -312,7 +312,19 @@ void bind_hydraulics(py::module_& m) {
           },
           py::arg("inputs"), py::arg("state"),
           py::arg_v("options", SteadyOptions(), "SteadyOptions()"),
-          "Solve from `state` (warm start); returns a SteadySolution.");
+          "Solve from `state` (warm start); returns a SteadySolution.")
+      .def(
+          "solve_in_place",
+          [](SteadySolver& solver, const NetworkInputs& in,
+             Eigen::Ref<Eigen::VectorXd> state, const SteadyOptions& options) {
+            py::gil_scoped_release release;
+            return solver.solve(in, state, options);
+          },
+          py::arg("inputs"), py::arg("state").noconvert(),
+          py::arg_v("options", SteadyOptions(), "SteadyOptions()"),
+          "Solve from `state` (a writable contiguous float64 array of state_size, the warm "
+          "start), overwritten by the solution [Q; h] as C++ SteadySolver::solve does; returns "
+          "the SteadyReport. No copies: the fast path for repeated solves.");
   m.def("solve_steady", [](const PipeNetwork& n, const NetworkInputs& in,
                            const std::optional<Eigen::VectorXd>& initial,
                            const SteadyOptions& options) {

@@ -1094,6 +1094,22 @@ class SteadyOptions:
     def continuity_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def flow_tolerance(self) -> float:
+        """
+        on the estimated flow error, relative to |Q| + Q_ε
+        """
+    @flow_tolerance.setter
+    def flow_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def head_tolerance(self) -> float:
+        """
+        on the estimated head error, m
+        """
+    @head_tolerance.setter
+    def head_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def max_iterations(self) -> int:
         ...
     @max_iterations.setter
@@ -1145,6 +1161,10 @@ class SteadySolver:
     def solve(self, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], options: SteadyOptions = ...) -> SteadySolution:
         """
         Solve from `state` (warm start); returns a SteadySolution.
+        """
+    def solve_in_place(self, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]", "flags.writeable"], options: SteadyOptions = ...) -> SteadyReport:
+        """
+        Solve from `state` (a writable contiguous float64 array of state_size, the warm start), overwritten by the solution [Q; h] as C++ SteadySolver::solve does; returns the SteadyReport. No copies: the fast path for repeated solves.
         """
 class CatenarySolution:
     """

@@ -370,6 +370,51 @@ TEST(SteadySolver, ClosedOffSectionStaysSolvable) {
   EXPECT_NEAR(s.state[3], 2.5, 1e-3);  // equal leaks on both sides: the mean head
 }
 
+TEST(SteadySolver, WarmStartAndGeneralPathAgreeWithTheResidualTest) {
+  // Reference: the same solve ended by the residual test alone (flow/head tolerances 0).
+  // A warm start 1 mm away ends after one factorisation by the chord error estimate; its state
+  // agrees with the reference to 1e-10 relative (the estimate's bound 1e-8 times the step's
+  // relative size, ~1e-4, with margin).
+  NetworkSpec spec;
+  spec.nodes = {node("T", NodeKind::kTank), node("J"), node("S"), node("P"),
+                node("O", NodeKind::kOutlet)};
+  spec.links = {butterfly("v", "T", "J", 0.3), pipe("b", "J", "S", 0.3, 10, 1e-4, 1.5),
+                ballast_pump("pump", "S", "P"), pipe("out", "P", "O", 0.3, 20)};
+  const PipeNetwork net = build_pipe_network(spec);
+  NetworkInputs in = default_inputs(net);
+  in.boundary_head << -2.0, 0.5;
+  SteadyOptions strict;
+  strict.flow_tolerance = strict.head_tolerance = 0.0;
+  const SteadySolution base = solve_steady(net, in, Eigen::VectorXd(), strict);
+  ASSERT_EQ(base.report.status, SteadyStatus::kConverged) << base.report.message;
+  in.boundary_head[0] += 1e-3;
+  SteadySolver solver(net);
+  Eigen::VectorXd warm = base.state, reference = base.state;
+  const SteadyReport report = solver.solve(in, warm);
+  ASSERT_EQ(report.status, SteadyStatus::kConverged) << report.message;
+  EXPECT_EQ(report.iterations, 1);
+  ASSERT_EQ(solver.solve(in, reference, strict).status, SteadyStatus::kConverged);
+  for (int i = 0; i < net.state_size(); ++i) {
+    EXPECT_NEAR(warm[i], reference[i], 1e-10 * (1.0 + std::abs(reference[i]))) << i;
+  }
+  // A pump curve rising at low flow (a₁ > 0: ∂r/∂Q > 0 there) takes the general LU path on the
+  // first steps; the solution satisfies the rows (independent check: the residual itself).
+  spec.links[2].head_linear = 40.0;
+  const PipeNetwork rising = build_pipe_network(spec);
+  NetworkInputs rin = default_inputs(rising);
+  rin.boundary_head << -2.0, 0.5;
+  Eigen::VectorXd x(rising.state_size());
+  initial_state(rising, rin, x);
+  x[2] = 0.0;  // the pump at zero flow: ∂r/∂Q = a₁ + a₂ Q_ε > 0
+  SteadySolver rising_solver(rising);
+  ASSERT_EQ(rising_solver.solve(rin, x, strict).status, SteadyStatus::kConverged);
+  NetworkWorkspace ws(rising);
+  Eigen::VectorXd r(rising.state_size());
+  network_residual(rising, ws, rin, x, r);
+  EXPECT_LT(r.lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_GT(x[2], 0.1);  // pumping
+}
+
 // --- Jacobian against finite differences ------------------------------------------------------
 
 struct AllKinds {

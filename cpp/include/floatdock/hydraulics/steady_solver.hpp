@@ -5,6 +5,24 @@
 /// and a backtracking (Armijo) line search on ½‖W r‖² (Dennis & Schnabel, "Numerical Methods
 /// for Unconstrained Optimization and Nonlinear Equations", 1983, §6.3), W scaling the
 /// continuity rows by `continuity_scale` so that head and flow rows weigh alike.
+///
+/// Linear algebra: the Jacobian has the block form J = [D B; C 0] (rows: links, junctions;
+/// columns: flows, heads) with D = diag(∂r_l/∂Q_l) and C the ±1 incidence of the continuity
+/// rows. When every ∂r_l/∂Q_l < 0 (always, except a pump on a rising part of its curve), the
+/// flows are eliminated and the heads solve the Schur complement S = C D⁻¹ B, a weighted graph
+/// Laplacian of the junctions, symmetric positive definite (the "global gradient algorithm",
+/// Todini & Pilati 1988, as in EPANET: Rossman 2000, §D), by a sparse LDLᵀ whose pattern and
+/// fill-reducing (AMD) order are analysed once (Davis, ACM TOMS 31(4), 2005). Otherwise the
+/// full J is factorised by Eigen's SparseLU (pattern analysed once). Either way a solve
+/// allocates nothing but the report's message on failure.
+///
+/// Convergence: ‖W r‖∞ ≤ `tolerance`, or, after a full Newton step x_k → x_{k+1}, the chord
+/// correction δ = J(x_k)⁻¹ r(x_{k+1}) (an estimate of the error x_{k+1} − x* to first order,
+/// from the factorisation at hand) within `flow_tolerance` (|Q| + Q_ε) on every flow and
+/// `head_tolerance` on every head; the correction is then applied (x_{k+1} − δ, a chord
+/// Newton step: its error is O(|δ| |x_k − x*|), far below δ; the continuity rows, linear, stay
+/// satisfied). The second test ends a warm start from a nearby solution after one
+/// factorisation.
 
 #include <Eigen/Core>
 #include <memory>
@@ -16,7 +34,7 @@ namespace floatdock::hydraulics {
 
 /// Outcome of a steady solve.
 enum class SteadyStatus {
-  kConverged,          ///< ‖W r‖∞ ≤ tolerance
+  kConverged,          ///< ‖W r‖∞ ≤ tolerance, or the estimated error within tolerance
   kMaxIterations,      ///< not converged in max_iterations
   kSingular,           ///< the Jacobian could not be factorised
   kLineSearchFailed,   ///< no decrease of the merit function along the Newton step
@@ -27,14 +45,16 @@ struct SteadyOptions {
   int max_iterations = 100;        ///< Newton iterations (> 0)
   double tolerance = 1e-10;        ///< on ‖W r‖∞: metres of head (link rows)
   double continuity_scale = 100.0; ///< W of the junction rows, s/m² (m of head per m³/s)
+  double flow_tolerance = 1e-8;    ///< on the estimated flow error, relative to |Q| + Q_ε
+  double head_tolerance = 1e-8;    ///< on the estimated head error, m
 };
 
 /// Report of a steady solve.
 struct SteadyReport {
   SteadyStatus status = SteadyStatus::kMaxIterations;  ///< outcome
   std::string message;        ///< human-readable outcome
-  int iterations = 0;         ///< Newton iterations done
-  double residual_norm = 0.0; ///< final ‖W r‖∞
+  int iterations = 0;         ///< Newton steps taken (= factorisations)
+  double residual_norm = 0.0; ///< ‖W r‖∞ at the last evaluated iterate (before a chord step)
 };
 
 /// A report with the solution state [Q; h].
