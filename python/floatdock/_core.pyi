@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['BeamModel', 'BeamResult', 'BeamSolver', 'CatenarySolution', 'CriterionResult', 'DockDecks', 'DockRuleLimits', 'DockVesselLinks', 'Environment', 'EquilibriumResult', 'FrictionLaw', 'HeightMap', 'Hull', 'HullSections', 'HydrostaticProperties', 'InputError', 'LinkKind', 'LinkSpec', 'MeshError', 'MooringLineSet', 'MooringLoad', 'NetworkInputs', 'NetworkOptions', 'NetworkSpec', 'NodeKind', 'NodeSpec', 'PipeNetwork', 'Plate', 'SectionProperties', 'SteadyOptions', 'SteadyReport', 'SteadySolution', 'SteadySolver', 'SteadyStatus', 'Tank', 'TankSet', 'TankState', 'boundary_inflows', 'build_pipe_network', 'catenary', 'check_dock_criteria', 'cross_curves', 'darcy_friction_factor', 'dock_freeboards', 'equilibrium', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hydrostatics', 'initial_state', 'network_boundary_jacobian', 'network_jacobian', 'network_residual', 'node_heads', 'pump_heads', 'rotation_from_heel_trim_yaw', 'section_properties_from_plates', 'solve_steady', 'sounding_table', 'tank_states']
+__all__: list[str] = ['BeamModel', 'BeamResult', 'BeamSolver', 'CatenarySolution', 'CriterionResult', 'DockDecks', 'DockRuleLimits', 'DockVesselLinks', 'Environment', 'EquilibriumResult', 'FrictionLaw', 'HeightMap', 'Hull', 'HullSections', 'HydrodynamicTable', 'HydrostaticProperties', 'InputError', 'LinkKind', 'LinkSpec', 'MeshError', 'MooringLineSet', 'MooringLoad', 'NetworkInputs', 'NetworkOptions', 'NetworkSpec', 'NodeKind', 'NodeSpec', 'PipeNetwork', 'Plate', 'RigidBodyProperties', 'SectionProperties', 'SteadyOptions', 'SteadyReport', 'SteadySolution', 'SteadySolver', 'SteadyStatus', 'Tank', 'TankSet', 'TankState', 'boundary_inflows', 'box_added_mass_estimate', 'box_hydrodynamic_table', 'build_pipe_network', 'catenary', 'check_dock_criteria', 'coriolis_centripetal_force', 'coriolis_centripetal_matrix', 'cross_curves', 'damping_from_critical_fraction', 'darcy_friction_factor', 'dock_freeboards', 'equilibrium', 'gravity_wrench_vector', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hydrostatics', 'initial_state', 'network_boundary_jacobian', 'network_jacobian', 'network_residual', 'newton_euler_residual', 'node_heads', 'pump_heads', 'rectangle_rotation_coefficient', 'rectangle_translation_coefficient', 'rigid_body_mass_matrix', 'rotation_from_heel_trim_yaw', 'section_properties_from_plates', 'solve_steady', 'sounding_table', 'tank_states']
 class InputError(ValueError):
     """
     Bad input: the message names the field, the value and what was expected.
@@ -1571,6 +1571,78 @@ class BeamSolver:
     @property
     def status(self) -> str:
         ...
+class RigidBodyProperties:
+    """
+    Mass properties of a rigid body: mass (kg), centre of gravity p_BoBcm_B from the body origin in body axes (m), inertia I_Bcm_B about the CoG in body axes (kg·m², 3×3 symmetric positive definite). Validated on construction (InputError).
+    """
+    @staticmethod
+    def from_radii_of_gyration(mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], radii_of_gyration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> RigidBodyProperties:
+        """
+        Properties from the mass (kg), the CoG (body axes, m) and the radii of gyration (k_xx, k_yy, k_zz) about CoG-parallel body axes (m).
+        """
+    def __init__(self, *, mass: typing.SupportsFloat | typing.SupportsIndex, p_BoBcm_B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], I_Bcm_B: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> None:
+        """
+        mass (kg); p_BoBcm_B: CoG (body x, y, z, m); I_Bcm_B: 3×3 inertia about the CoG, body axes (kg·m²).
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def I_Bcm_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        """
+        Inertia about the CoG, body axes (kg·m², 3×3).
+        """
+    @property
+    def mass(self) -> float:
+        """
+        Mass (kg).
+        """
+    @property
+    def p_BoBcm_B(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Centre of gravity from the body origin, body axes (m).
+        """
+class HydrodynamicTable:
+    """
+    Added mass A(T) and linear damping B(T) (6×6, about the body origin in body axes; DOFs surge, sway, heave, roll, pitch, yaw; SI units) vs mean draught T (m): linear between tabulated draughts, clamped outside. Validated on construction: increasing draughts, symmetric A with positive diagonal, B with diagonal >= 0.
+    """
+    def __init__(self, drafts: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], added_mass: numpy.ndarray[typing.Any, numpy.dtype[typing.Any]], linear_damping: numpy.ndarray[typing.Any, numpy.dtype[typing.Any]], source: str = 'hydrodynamic table') -> None:
+        """
+        drafts (m, increasing); added_mass and linear_damping arrays of shape (n, 6, 6); source names the table in error messages.
+        """
+    def __repr__(self) -> str:
+        ...
+    def added_mass(self, draft: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+        """
+        A(T) (6×6) at mean draught `draft` (m).
+        """
+    def evaluate(self, draft: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]]:
+        """
+        (A, B) at mean draught `draft` (m).
+        """
+    def linear_damping(self, draft: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+        """
+        B(T) (6×6) at mean draught `draft` (m).
+        """
+    @property
+    def added_mass_table(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Tabulated added mass, shape (n, 6, 6).
+        """
+    @property
+    def drafts(self) -> list[float]:
+        """
+        Tabulated draughts (m).
+        """
+    @property
+    def linear_damping_table(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Tabulated linear damping, shape (n, 6, 6).
+        """
+    @property
+    def source(self) -> str:
+        """
+        Where the table came from.
+        """
 def _curves_of_form(hull: typing.Any, drafts: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> dict:
     """
     Upright hydrostatics at each draught (m) as a dict of arrays (SI units; tpc in kg/cm, mctc in kg·m/cm).
@@ -1582,6 +1654,14 @@ def _gz_curve(hull: typing.Any, mass: typing.SupportsFloat | typing.SupportsInde
 def boundary_inflows(network: PipeNetwork, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     Net inflow into each boundary node, m³/s (+ into the tank / sea).
+    """
+def box_added_mass_estimate(*, length: typing.SupportsFloat | typing.SupportsIndex, breadth: typing.SupportsFloat | typing.SupportsIndex, draft: typing.SupportsFloat | typing.SupportsIndex, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+    """
+    ESTIMATE of the 6×6 added mass of a box of length (m) and breadth (m) at `draft` (m), about the body origin (aft, centreline, keel), body axes: strip theory with DNV-RP-C205 Table A-1 rectangle coefficients (heave/roll high-frequency, surge/sway rigid-lid limits). See box_estimate.hpp for every assumption.
+    """
+def box_hydrodynamic_table(*, length: typing.SupportsFloat | typing.SupportsIndex, breadth: typing.SupportsFloat | typing.SupportsIndex, drafts: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0) -> HydrodynamicTable:
+    """
+    HydrodynamicTable of box_added_mass_estimate at each draught (m), zero linear damping.
     """
 def build_pipe_network(spec: NetworkSpec) -> PipeNetwork:
     """
@@ -1606,9 +1686,21 @@ def check_dock_criteria(decks: DockDecks, conditions: collections.abc.Sequence[d
     """
     Class-rule checks (PHYSICS.md §8). `conditions`: dicts with 'condition' ('maximum_submergence', 'blocks_just_immersed' or 'working'), 'gm_t', 'gm_l' (free-surface corrected, m), 'draft' (m) and optionally 'heel', 'trim' (deg). Returns a list of CriterionResult.
     """
+def coriolis_centripetal_force(mass_matrix: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 6]"], nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+    """
+    C(ν) ν (N, N·m), body axes about the origin.
+    """
+def coriolis_centripetal_matrix(mass_matrix: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 6]"], nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+    """
+    Skew-symmetric Coriolis–centripetal matrix C(ν) of a symmetric 6×6 mass matrix (Fossen 2011 Theorem 3.2); nu = (v_WBo_B, w_WB_B) in m/s and rad/s.
+    """
 def cross_curves(hull: typing.Any, displacements: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], heels: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, lcg: typing.SupportsFloat | typing.SupportsIndex, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """
     Cross curves: KN (m) with free trim, shape (len(displacements), len(heels)); displacements in kg, heels in degrees, the centre of gravity on the keel at body x = lcg (m). NaN where there is no balance.
+    """
+def damping_from_critical_fraction(*, rigid_body_mass: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 6]"], added_mass: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 6]"], stiffness: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 6]"], damping_ratios: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+    """
+    Diagonal damping B_ii = 2 ζ_i √((M_ii + A_ii) C_ii) (0 where C_ii <= 0); all 6×6 matrices about one point in one set of axes, damping_ratios ζ (6, fractions of critical).
     """
 def darcy_friction_factor(reynolds: typing.SupportsFloat | typing.SupportsIndex, relative_roughness: typing.SupportsFloat | typing.SupportsIndex, law: FrictionLaw = ...) -> float:
     """
@@ -1621,6 +1713,10 @@ def dock_freeboards(decks: DockDecks, draft: typing.SupportsFloat | typing.Suppo
 def equilibrium(hull: typing.Any, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665, tanks: TankSet = None, volumes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None) -> EquilibriumResult:
     """
     Free-floating equilibrium of `hull` (a Hull or HullSections) carrying `mass` (kg) with its centre of gravity `cog` (body x, y, z, m), and optionally ballast water: `tanks` (a TankSet) with `volumes` (m³ per tank), re-levelled at every pose. A hull that cannot carry the load returns status 'sinks'.
+    """
+def gravity_wrench_vector(properties: RigidBodyProperties, *, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+    """
+    The body's weight as a wrench (f_B, t_Bo_B) about the body origin in body axes (N, N·m), at heel/trim/yaw in degrees.
     """
 def heel_trim_yaw_from_rotation(rotation: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]) -> tuple[float, float, float]:
     """
@@ -1656,6 +1752,10 @@ def network_residual(network: PipeNetwork, inputs: NetworkInputs, state: typing.
     """
     Residual rows [links; junctions] at state [Q; h].
     """
+def newton_euler_residual(properties: RigidBodyProperties, nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], nu_dot: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], tau_external: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], *, added_mass: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 6]"] | None = None, linear_damping: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 6]"] | None = None, quadratic_damping: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"] | None = None, added_mass_coriolis: bool = False, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+    """
+    The six Newton–Euler residuals (M_RB + A) ν̇ + C_RB(ν) ν [+ C_A(ν) ν] + B ν + D_q(ν) ν − τ_gravity − τ_external (N, N·m) about the body origin in body axes; the body's weight is included, tau_external holds all other loads; angles in degrees.
+    """
 def node_heads(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     Head at every node, m.
@@ -1663,6 +1763,18 @@ def node_heads(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annota
 def pump_heads(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     Pump heads H(Q, n), m.
+    """
+def rectangle_rotation_coefficient(b_over_a: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    DNV-RP-C205 Table A-1 β of a rectangle rotating about its centre (a >= b): A = β ρ π a⁴ per length.
+    """
+def rectangle_translation_coefficient(b_over_a: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    DNV-RP-C205 Table A-1 C_A of a rectangle translating normal to its side 2a (b the half-side along the motion): A = C_A ρ π a² per length.
+    """
+def rigid_body_mass_matrix(properties: RigidBodyProperties) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+    """
+    6×6 rigid-body mass matrix M_RB about the body origin with the CoG offset (Fossen 2011 eq. 3.44); DOFs (surge, sway, heave, roll, pitch, yaw); kg, kg·m, kg·m².
     """
 def rotation_from_heel_trim_yaw(heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
     """
