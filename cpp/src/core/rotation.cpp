@@ -25,6 +25,12 @@ Eigen::Matrix3d rotation_z(double angle) {
   return R;
 }
 
+Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d s;
+  s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return s;
+}
+
 Eigen::Matrix3d rotation_from_heel_trim_yaw(const HeelTrimYaw& angles) {
   return rotation_z(angles.yaw) * rotation_y(angles.trim) * rotation_x(angles.heel);
 }

@@ -32,12 +32,6 @@ Eigen::Vector3d earth_up_in_body(double w, double x, double y, double z) {
 
 }  // namespace
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
-  Eigen::Matrix3d s;
-  s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
-  return s;
-}
-
 void RigidBodyProperties::validate() const {
   require_positive("mass (kg)", mass);
   if (!p_BoBcm_B.allFinite()) {

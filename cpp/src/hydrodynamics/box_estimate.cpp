@@ -30,11 +30,7 @@ double interpolate(const std::array<double, N>& x, const std::array<double, N>& 
   return (1.0 - weight) * y[k] + weight * y[k + 1];
 }
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
-  Eigen::Matrix3d s;
-  s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
-  return s;
-}
+using core::skew;
 
 }  // namespace
 

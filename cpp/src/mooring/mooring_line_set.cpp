@@ -5,16 +5,13 @@
 #include <set>
 #include <utility>
 
+#include "floatdock/core/rotation.hpp"
 #include "floatdock/core/errors.hpp"
 
 namespace floatdock::mooring {
 namespace {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
+using core::skew;
 
 void require_finite_point(const std::string& field, const Eigen::Vector3d& p) {
   if (!p.allFinite()) throw InputError(field + ": expected finite coordinates (m)");

@@ -35,6 +35,9 @@ Eigen::Matrix3d rotation_x(double angle);
 Eigen::Matrix3d rotation_y(double angle);
 Eigen::Matrix3d rotation_z(double angle);
 
+/// Skew-symmetric cross-product matrix S(a) with S(a) b = a × b (Fossen 2011, §2.1).
+Eigen::Matrix3d skew(const Eigen::Vector3d& a);
+
 /// Degrees → radians and back (the boundary conversion).
 constexpr double kPi = 3.14159265358979323846;
 constexpr double radians_from_degrees(double degrees) { return degrees * kPi / 180.0; }

@@ -23,6 +23,8 @@
 /// allocates nothing.
 
 #include <Eigen/Core>
+
+#include "floatdock/core/rotation.hpp"
 #include <Eigen/Geometry>
 
 #include "floatdock/core/wrench.hpp"
@@ -35,8 +37,8 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 /// 6×6 matrix acting on `Vector6d` (mass, damping, stiffness, Jacobians).
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
-/// Skew-symmetric cross-product matrix S(a) with S(a) b = a × b (Fossen 2011, §2.1).
-Eigen::Matrix3d skew(const Eigen::Vector3d& a);
+/// Skew-symmetric cross-product matrix S(a) with S(a) b = a × b (core::skew).
+using core::skew;
 
 /// Mass properties of a rigid body.
 struct RigidBodyProperties {
