@@ -56,7 +56,18 @@ void bind_hydraulics(py::module_& m) {
       .value("singular", SteadyStatus::kSingular)
       .value("line_search_failed", SteadyStatus::kLineSearchFailed);
 
-  m.def("darcy_friction_factor", &darcy_friction_factor, py::arg("reynolds"),
+  m.def(
+      "darcy_friction_factor",
+      [](double reynolds, double relative_roughness, FrictionLaw law) {
+        require_positive("reynolds", reynolds);
+        require_finite("relative_roughness", relative_roughness);
+        if (relative_roughness < 0.0) {
+          throw InputError("relative_roughness: " + format_number(relative_roughness) +
+                           "; expected ≥ 0");
+        }
+        return darcy_friction_factor(reynolds, relative_roughness, law);
+      },
+      py::arg("reynolds"),
         py::arg("relative_roughness"),
         py::arg_v("law", FrictionLaw::kColebrookWhite, "FrictionLaw.colebrook_white"),
         "Darcy friction factor f(Re, ε/D): laminar 64/Re, C¹ transition, turbulent law.");

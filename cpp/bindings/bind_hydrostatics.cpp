@@ -296,6 +296,16 @@ void bind_dock_criteria(py::module_& m) {
              require_positive("pontoon_depth (m)", pontoon_depth);
              require_positive("wall_width (m)", wall_width);
              require_positive("top_deck (m)", top_deck);
+             if (!(wall_width < breadth / 2)) {
+               throw InputError("wall_width: " + format_number(wall_width) +
+                                " m; expected less than breadth/2 = " +
+                                format_number(breadth / 2) + " m");
+             }
+             if (!(top_deck > pontoon_depth)) {
+               throw InputError("top_deck: " + format_number(top_deck) +
+                                " m; expected above pontoon_depth = " +
+                                format_number(pontoon_depth) + " m");
+             }
              return DockDecks{length, breadth, pontoon_depth, wall_width, top_deck};
            }),
            py::arg("length"), py::arg("breadth"), py::arg("pontoon_depth"),
@@ -308,6 +318,10 @@ void bind_dock_criteria(py::module_& m) {
 
   py::class_<DockRuleLimits>(m, "DockRuleLimits", "Class-rule limits (m), PHYSICS.md §8.")
       .def(py::init([](double min_gm, double top, double cl, double wing) {
+             require_finite("min_gm (m)", min_gm);
+             require_finite("min_top_deck_freeboard (m)", top);
+             require_finite("min_pontoon_freeboard_centreline (m)", cl);
+             require_finite("min_pontoon_freeboard_wing (m)", wing);
              return DockRuleLimits{min_gm, top, cl, wing};
            }),
            py::kw_only(), py::arg("min_gm") = 1.0, py::arg("min_top_deck_freeboard") = 1.0,
@@ -391,8 +405,8 @@ void bind_hydrostatics(py::module_& m) {
            }),
            py::arg("hull"), py::arg("stations") = std::vector<double>{},
            py::call_guard<py::gil_scoped_release>(),
-           "Splits `hull` at `stations` (body x, m) with CGAL; the hull's ends are always "
-           "stations.")
+           "Splits `hull` at `stations` (body x, m) into closed slabs (sections capped with "
+           "CGAL); the hull's ends are always stations.")
       .def_readonly("stations", &HullSections::stations, "Station x positions (m), ascending.")
       .def_static(
           "knuckles",

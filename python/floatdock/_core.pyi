@@ -338,7 +338,7 @@ class HullSections:
         """
     def __init__(self, hull: Hull, stations: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = []) -> None:
         """
-        Splits `hull` at `stations` (body x, m) with CGAL; the hull's ends are always stations.
+        Splits `hull` at `stations` (body x, m) into closed slabs (sections capped with CGAL); the hull's ends are always stations.
         """
     def __repr__(self) -> str:
         ...

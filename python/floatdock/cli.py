@@ -86,7 +86,9 @@ def _check(args: argparse.Namespace) -> int:
     vessel = fd.load_vessel(args.vessel) if args.vessel else None
     check = check_dock(model, vessel)
     print(format_dock_check(check))
-    return 0 if all(r.passed for r in check.criteria) or not args.strict else 3
+    reached = all(c.reached and c.equilibrium.converged for c in check.conditions)
+    passed = reached and all(r.passed for r in check.criteria)
+    return 0 if passed or not args.strict else 3
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -107,7 +109,9 @@ def build_parser() -> argparse.ArgumentParser:
         "--vessel", help="a vessel TOML file: the dock's working condition with it on the blocks"
     )
     check.add_argument(
-        "--strict", action="store_true", help="exit with status 3 when a criterion fails"
+        "--strict",
+        action="store_true",
+        help="exit with status 3 when a criterion fails or a condition's draught is not reached",
     )
     check.set_defaults(handler=_check)
     return parser

@@ -208,6 +208,11 @@ def format_dock_check(check: DockCheck) -> str:
             f"draught {e.draft:.3f} m, heel {e.heel:.3f} deg, trim {e.trim:.3f} deg, "
             f"GM_T {e.gm_t:.2f} m (solid {e.gm_t_solid:.2f}), GM_L {e.gm_l:.1f} m{status}"
         )
+    unreached = [c.condition for c in check.conditions
+                 if not (c.reached and c.equilibrium.converged)]
+    if unreached:
+        lines += ["", f"NOT REACHED: {', '.join(unreached)} — the ballast cannot bring the dock "
+                  "to that draught; its criteria below are at the draught reached (if any)"]
     if check.criteria:
         lines += ["", "class-rule criteria (PHYSICS.md §8)"]
         for r in check.criteria:

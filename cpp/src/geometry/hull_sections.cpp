@@ -48,6 +48,15 @@ class SlabCutter {
     }
     const std::size_t n = stations_.size() - 1;
     std::size_t first = slab_of(lo_x, false), last = slab_of(hi_x, true);
+    if (first == last + 1) {
+      // The face lies in the plane of station `first`: it belongs to the slab it bounds, the
+      // aft one if it faces forward (normal +x), the forward one otherwise; the rest of that
+      // section is capped by closed_slab.
+      const Eigen::Vector3d& a = mesh.vertices[t[0]];
+      const double nx = (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).x();
+      slabs[nx > 0.0 ? last : first].push_back(t);
+      return;
+    }
     if (first >= last) {
       slabs[std::min(first, n - 1)].push_back(t);
       return;

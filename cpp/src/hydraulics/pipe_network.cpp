@@ -387,6 +387,40 @@ PipeNetwork build_pipe_network(const NetworkSpec& spec) {
                        "': no link connects this node; expected a connected node");
     }
   }
+  // Every junction needs a path to a node of known head (tank, sea chest, outlet): otherwise
+  // its head is undetermined and the Jacobian singular. Breadth-first from the boundary nodes.
+  {
+    std::vector<std::vector<int>> adjacent(spec.nodes.size());
+    for (const auto& link : net.links) {
+      adjacent[static_cast<std::size_t>(link.from)].push_back(link.to);
+      adjacent[static_cast<std::size_t>(link.to)].push_back(link.from);
+    }
+    std::vector<char> reached(spec.nodes.size(), 0);
+    std::vector<int> queue;
+    for (std::size_t i = 0; i < spec.nodes.size(); ++i) {
+      if (spec.nodes[i].kind != NodeKind::kJunction) {
+        reached[i] = 1;
+        queue.push_back(static_cast<int>(i));
+      }
+    }
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      for (int j : adjacent[static_cast<std::size_t>(queue[head])]) {
+        if (!reached[static_cast<std::size_t>(j)]) {
+          reached[static_cast<std::size_t>(j)] = 1;
+          queue.push_back(j);
+        }
+      }
+    }
+    std::string cut_off;
+    for (std::size_t i = 0; i < spec.nodes.size(); ++i) {
+      if (!reached[i]) cut_off += (cut_off.empty() ? "'" : ", '") + spec.nodes[i].name + "'";
+    }
+    if (!cut_off.empty()) {
+      throw InputError("junction " + cut_off +
+                       ": no path to a tank, sea chest or outlet; expected every junction "
+                       "connected to a node of known head");
+    }
+  }
 
   // Jacobian pattern: entries (column, row, kind, link), sorted column-major.
   const int nl = net.link_count();

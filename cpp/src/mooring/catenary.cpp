@@ -322,8 +322,8 @@ CatenarySolution solve_catenary(const CatenaryLine& line, double x, double z,
         const CatenaryGeometry trial = catenary_geometry(line, H_trial, V_trial);
         const double rx_t = x - trial.span_x, rz_t = z - trial.span_z;
         const double norm_t = std::hypot(rx_t, rz_t);
-        if (norm_t < norm * (1.0 - 1e-4 * step) || k == 11) {
-          accepted = norm_t < norm || k == 11;
+        if (norm_t < norm * (1.0 - 1e-4 * step)) {
+          accepted = true;
           H = H_trial;
           V = V_trial;
           g = trial;

@@ -236,3 +236,46 @@ TEST(HullSections, KnucklesOfASteppedDeck) {
   // A box has none inside its ends.
   EXPECT_TRUE(fg::knuckle_stations(fg::box_hull(10, 2, 2), 0.1).empty());
 }
+
+TEST(HullSections, StationOnATransverseFace) {
+  // An L-profile prism (deck at z = 10 aft of x = 50, z = 5 forward of it) cut at its own knuckle
+  // x = 50, where the step face lies in the station plane: the face belongs to the aft slab it
+  // bounds, both slabs are closed, and their volumes are the closed forms 50·20·10, 50·20·5.
+  const double profile[6][2] = {{0, 0}, {100, 0}, {100, 5}, {50, 5}, {50, 10}, {0, 10}};
+  fg::TriangleMesh mesh;
+  mesh.vertices.resize(12, 3);
+  for (int i = 0; i < 6; ++i) {
+    mesh.vertices.row(i) << profile[i][0], -10.0, profile[i][1];
+    mesh.vertices.row(6 + i) << profile[i][0], 10.0, profile[i][1];
+  }
+  std::vector<std::array<int, 3>> t;
+  for (auto tri : {std::array<int, 3>{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 5}}) {
+    t.push_back(tri);
+    t.push_back({6 + tri[0], 6 + tri[2], 6 + tri[1]});
+  }
+  for (int i = 0; i < 6; ++i) {
+    const int j = (i + 1) % 6;
+    t.push_back({i, 6 + i, 6 + j});
+    t.push_back({i, 6 + j, j});
+  }
+  mesh.triangles.resize(static_cast<Eigen::Index>(t.size()), 3);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    mesh.triangles.row(static_cast<Eigen::Index>(k)) << t[k][0], t[k][1], t[k][2];
+  }
+  const fg::Hull hull(mesh, "L prism");
+  for (const auto& stations : {std::vector<double>{50.0}, std::vector<double>{25.0, 50.0, 75.0}}) {
+    const auto sections = fg::build_hull_sections(hull, stations);
+    double total = 0.0;
+    for (std::size_t k = 0; k < sections.slabs.size(); ++k) {
+      const double v = fg::mesh_integrals(sections.slabs[k]).volume;
+      const double x_mid = 0.5 * (sections.stations[k] + sections.stations[k + 1]);
+      const double expected =
+          (sections.stations[k + 1] - sections.stations[k]) * 20.0 * (x_mid < 50 ? 10.0 : 5.0);
+      EXPECT_NEAR(v, expected, 1e-9 * expected);
+      total += v;
+    }
+    EXPECT_NEAR(total, hull.volume(), 1e-12 * hull.volume());
+    const auto h = at(sections, 7.0, 0.0, 0.0);  // the step is above water aft, dry forward
+    EXPECT_NEAR(h.volume, 50 * 20 * 7.0 + 50 * 20 * 5.0, 1e-9 * h.volume);
+  }
+}

@@ -19,8 +19,8 @@ Eigen::Matrix<double, 4, 3> quaternion_rate_matrix(const Eigen::Quaterniond& q_W
 Eigen::Vector4d quaternion_derivative(const Eigen::Quaterniond& q_WB,
                                       const Eigen::Vector3d& w_WB_B);
 
-/// Body-frame angular velocity from a quaternion and its derivative: w_WB_B = 2 Tᵀ(q) q̇ / |q|²
-/// (exact for unit q since 4 Tᵀ T = |q|² I).
+/// Body-frame angular velocity from a quaternion and its derivative: w_WB_B = 4 Tᵀ(q) q̇ / |q|²
+/// (T includes the factor ½, and 4 Tᵀ T = |q|² I).
 Eigen::Vector3d angular_velocity_from_quaternion_derivative(const Eigen::Quaterniond& q_WB,
                                                             const Eigen::Vector4d& q_dot);
 

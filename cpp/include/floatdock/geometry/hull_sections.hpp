@@ -31,7 +31,10 @@ struct HullSections {
 /// a transom's lower edge, or along a pontoon deck step. Positions closer than 1e-6 L merge.
 std::vector<double> knuckle_stations(const Hull& hull, double min_angle);
 
-/// Splits `hull` at the requested stations (body x, m) with CGAL (PMP::clip, volume closed).
+/// Splits `hull` at the requested stations (body x, m): every triangle is cut at the stations it
+/// spans (crossing points shared by the two triangles of an edge), faces lying in a station plane
+/// go to the slab they bound, and each slab's open sections are capped by CGAL's
+/// triangulate_hole_polyline.
 /// The hull's own x extremes are always stations; requested stations outside (x_min, x_max)
 /// are dropped, and stations closer than 1e-9 L merge. With no stations the hull is one slab.
 /// MeshError if a slab cannot be built as a closed mesh.

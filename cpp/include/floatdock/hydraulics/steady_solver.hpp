@@ -13,8 +13,9 @@
 /// Laplacian of the junctions, symmetric positive definite (the "global gradient algorithm",
 /// Todini & Pilati 1988, as in EPANET: Rossman 2000, §D), by a sparse LDLᵀ whose pattern and
 /// fill-reducing (AMD) order are analysed once (Davis, ACM TOMS 31(4), 2005). Otherwise the
-/// full J is factorised by Eigen's SparseLU (pattern analysed once). Either way a solve
-/// allocates nothing but the report's message on failure.
+/// full J is factorised by Eigen's SparseLU (pattern analysed once). The LDLᵀ path allocates
+/// nothing but the report's message on failure; the SparseLU fallback allocates (Eigen's
+/// supernodal storage).
 ///
 /// Convergence: ‖W r‖∞ ≤ `tolerance`, or, after a full Newton step x_k → x_{k+1}, the chord
 /// correction δ = J(x_k)⁻¹ r(x_{k+1}) (an estimate of the error x_{k+1} − x* to first order,

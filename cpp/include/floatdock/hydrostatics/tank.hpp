@@ -237,7 +237,7 @@ struct FreeSurfaceCorrection {
   double longitudinal = 0.0;  ///< GG_fs,L = Σ ρ_t μ_t i_l / (ρ ∇) (m)
 };
 
-/// The virtual rise of G by the tanks' free surfaces, GG_fs = Σ ρ_t i_t / (ρ ∇) (PHYSICS.md §1;
+/// The virtual rise of G by the tanks' free surfaces, GG_fs = Σ ρ_t μ_t i_t / (ρ ∇) (PHYSICS.md §1;
 /// the textbook correction, e.g. Biran & López-Pulido 2014, "Ship Hydrostatics and Stability",
 /// the chapter on free surfaces of liquids), from the states' free-surface moments,
 /// the sea density `rho` (kg/m³) and the displaced volume ∇ (m³). Each tank's i is multiplied
