@@ -272,6 +272,16 @@ void validate(const MassProperties& load, const EquilibriumOptions& options,
 
 }  // namespace
 
+BalanceResidual equilibrium_balance(const geometry::HullSections& sections,
+                                    const MassProperties& load, const FloatingPose& pose,
+                                    const EquilibriumOptions& options,
+                                    const BallastLoad& ballast) {
+  validate(load, options, ballast);
+  BalanceProblem problem(sections, load, options, ballast);
+  const Balance b = problem.evaluate(pose);
+  return BalanceResidual{b.r, b.J};
+}
+
 const char* to_string(EquilibriumStatus status) {
   switch (status) {
     case EquilibriumStatus::kConverged: return "converged";

@@ -145,3 +145,39 @@ TEST(Equilibrium, TankVolumeAboveCapacityIsAnInputError) {
   EXPECT_THROW(fh::solve_equilibrium(box_sections(), {1e6, {50, 0, 5}}, {}, wrong_size),
                floatdock::InputError);
 }
+
+TEST(Equilibrium, BalanceJacobianMatchesFiniteDifferences) {
+  // The analytic Jacobian of the balance (hull waterplane terms, the load moving with the body,
+  // and the re-levelled water of a slack and a full tank) against central differences of the
+  // exact residual, at poses with heel and trim, on the U-section across its deck step.
+  // h = 1e-6 (m, rad): truncation ~ h² |r'''| ≪ 1e-6 of the largest entry.
+  const auto sections = fg::build_hull_sections(fg::u_dock_hull(150, 40, 4.5, 4, 16), {75.0});
+  const fh::TankSet tanks({fh::box_tank("C", 30, 70, -5, 5, 0.5, 4.5, 0.97),
+                           fh::box_tank("W", 0, 37.5, 16, 20, 4.5, 10.5, 0.95)});
+  Eigen::VectorXd volumes(2);
+  volumes << 0.4 * tanks[0].capacity(), tanks[1].capacity();
+  const fh::BallastLoad ballast{&tanks, volumes};
+  const fh::MassProperties load{2.0e7, {76.0, 0.4, 7.0}};
+  for (const auto& [z0, heel, trim] :
+       {std::tuple{-3.0, 0.03, 0.004}, std::tuple{-4.6, -0.05, 0.01}, std::tuple{-8.0, 0.1, -0.02}}) {
+    const fh::FloatingPose pose{z0, heel, trim};
+    const auto base = fh::equilibrium_balance(sections, load, pose, {}, ballast);
+    const double h = 1e-6;
+    const double scale = base.jacobian.cwiseAbs().maxCoeff();
+    for (int j = 0; j < 3; ++j) {
+      fh::FloatingPose plus = pose, minus = pose;
+      double* p_plus = j == 0 ? &plus.z_origin : j == 1 ? &plus.heel : &plus.trim;
+      double* p_minus = j == 0 ? &minus.z_origin : j == 1 ? &minus.heel : &minus.trim;
+      *p_plus += h;
+      *p_minus -= h;
+      const Eigen::Vector3d fd =
+          (fh::equilibrium_balance(sections, load, plus, {}, ballast).r -
+           fh::equilibrium_balance(sections, load, minus, {}, ballast).r) /
+          (2 * h);
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(base.jacobian(i, j), fd(i), 1e-6 * scale)
+            << "z0 " << z0 << " row " << i << " col " << j;
+      }
+    }
+  }
+}

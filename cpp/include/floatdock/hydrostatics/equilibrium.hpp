@@ -63,6 +63,19 @@ EquilibriumResult solve_equilibrium(const geometry::HullSections& sections,
                                     const MassProperties& load, const EquilibriumOptions& options,
                                     const BallastLoad& ballast = {});
 
+/// The balance that solve_equilibrium drives to zero, at one pose: r = (∇ − V_t, Q_x − V_t x_G,
+/// Q_y − V_t y_G) in E (m³, m⁴; V_t the displacement the load and water need, G their centre of
+/// gravity with the water re-levelled) and its analytic Jacobian J = ∂r/∂(z_origin, heel,
+/// trim) — exposed so that the Jacobian can be checked against finite differences.
+struct BalanceResidual {
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();
+};
+BalanceResidual equilibrium_balance(const geometry::HullSections& sections,
+                                    const MassProperties& load, const FloatingPose& pose,
+                                    const EquilibriumOptions& options,
+                                    const BallastLoad& ballast = {});
+
 /// One point of a GZ curve at an imposed heel.
 struct GzPoint {
   double heel = 0.0;       ///< rad
