@@ -1,6 +1,6 @@
 """Throughput of ``floatdock sweep``: N local worker processes against one case after another.
 
-The sweep: FD150's automatic de-ballasting (data/scenarios/deballasting_auto.toml, 13.0 m to
+The sweep: FD150's automatic de-ballasting (data/scenarios/deballasting_auto_ideal.toml, 13.0 m to
 2.7 m) over ``--cases`` controller gains (default 12, log-spaced over 250 … 4000 deg/m), each a
 complete run (about 2.4 s on one free core).
 It is run twice with :func:`floatdock.sweep.run_sweep`:
@@ -32,7 +32,9 @@ import xarray as xr
 
 from floatdock.sweep import run_sweep
 
-SCENARIO = Path(__file__).resolve().parents[1] / "data" / "scenarios" / "deballasting_auto.toml"
+SCENARIO = (
+    Path(__file__).resolve().parents[1] / "data" / "scenarios" / "deballasting_auto_ideal.toml"
+)
 TARGET_SPEED_UP = 1.8
 
 

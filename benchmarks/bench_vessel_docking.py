@@ -35,7 +35,7 @@ from pathlib import Path
 from pinned_runs import default_core, print_ida_counters, run_pinned
 
 SCENARIOS = Path(__file__).resolve().parents[1] / "data" / "scenarios"
-CASES = ["vessel_docking", "vessel_undocking"]
+CASES = ["vessel_docking", "vessel_docking_manual", "vessel_undocking"]
 TARGET_REAL_TIME_FACTOR = 1000.0
 
 

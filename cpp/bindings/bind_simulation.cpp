@@ -375,22 +375,26 @@ void bind_simulation(py::module_& m) {
       .def_readonly("time", &SavedState::time, "s")
       .def_readonly("y", &SavedState::y, "DAE state")
       .def_readonly("yp", &SavedState::yp, "its derivative")
+      .def_readonly("next_sample", &SavedState::next_sample, "the controller's next sample (s)")
       .def(py::pickle(
           [](const SavedState& s) {
             const auto& c = s.commands;
             std::vector<bool> gives(s.tank_gives.begin(), s.tank_gives.end());
             std::vector<bool> takes(s.tank_takes.begin(), s.tank_takes.end());
             return py::make_tuple(
-                2, s.time, s.y, s.yp, s.network, gives, takes, static_cast<int>(s.status),
+                3, s.time, s.y, s.yp, s.network, gives, takes, static_cast<int>(s.status),
                 s.next_output,
                 py::make_tuple(c.boundary_head, c.outflow_factor, c.inflow_factor,
                                c.valve_opening, c.pump_speed, c.orifice_area, c.pump_failed,
                                c.valve_stuck, c.valve_stuck_opening, c.power_loss),
-                s.girder);
+                s.girder, s.next_sample, s.sample_pending);
           },
           [](const py::tuple& t) {
-            if (t.size() != 11 || t[0].cast<int>() != 2) {
-              throw InputError("SavedState: not a pickled floatdock SavedState (version 2)");
+            // Version 3 adds the controller's next sample time and pending flag to version 2.
+            const bool v2 = t.size() == 11 && t[0].cast<int>() == 2;
+            const bool v3 = t.size() == 13 && t[0].cast<int>() == 3;
+            if (!v2 && !v3) {
+              throw InputError("SavedState: not a pickled floatdock SavedState (version 2 or 3)");
             }
             SavedState s;
             s.time = t[1].cast<double>();
@@ -414,6 +418,10 @@ void bind_simulation(py::module_& m) {
             in.valve_stuck_opening = c[8].cast<Eigen::VectorXd>();
             in.power_loss = c[9].cast<bool>();
             s.girder = t[10].cast<Eigen::VectorXd>();
+            if (v3) {
+              s.next_sample = t[11].cast<double>();
+              s.sample_pending = t[12].cast<bool>();
+            }
             return s;
           }));
 

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['BeamModel', 'BeamResult', 'BeamSolver', 'BlockLaw', 'BodyMotion', 'BoundaryBinding', 'BoundaryKind', 'CatenarySolution', 'ControllerCommands', 'ControllerSensors', 'CoupledModel', 'CriterionResult', 'DockDecks', 'DockRuleLimits', 'DockVesselLinks', 'DockingBlocks', 'Environment', 'EquilibriumResult', 'FloatingBodyModel', 'FrictionLaw', 'GirderCoupling', 'GirderModel', 'HeightMap', 'Hull', 'HullSections', 'HydrodynamicTable', 'HydrostaticProperties', 'InputError', 'LinkKind', 'LinkSpec', 'MeshError', 'ModifiedPController', 'MooringLineSet', 'MooringLoad', 'NetworkInputs', 'NetworkOptions', 'NetworkSpec', 'NodeKind', 'NodeSpec', 'NormalForce', 'PipeNetwork', 'Plate', 'RigidBodyProperties', 'SavedState', 'SectionProperties', 'Simulation', 'SpringForce', 'SteadyOptions', 'SteadyReport', 'SteadySolution', 'SteadySolver', 'SteadyStatus', 'Tank', 'TankSet', 'TankState', 'VesselModel', 'boundary_inflows', 'box_added_mass_estimate', 'box_hydrodynamic_table', 'build_pipe_network', 'catenary', 'check_dock_criteria', 'coriolis_centripetal_force', 'coriolis_centripetal_matrix', 'cross_curves', 'damping_from_critical_fraction', 'darcy_friction_factor', 'dock_freeboards', 'equilibrium', 'gravity_wrench_vector', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hunt_crossley_damping_from_restitution', 'hydrostatics', 'immersion_errors', 'initial_state', 'network_boundary_jacobian', 'network_jacobian', 'network_residual', 'newton_euler_residual', 'node_heads', 'normal_force', 'pump_heads', 'rectangle_rotation_coefficient', 'rectangle_translation_coefficient', 'regularised_coulomb_friction', 'restitution_from_hunt_crossley_damping', 'rigid_body_mass_matrix', 'rotation_from_heel_trim_yaw', 'section_properties_from_plates', 'solve_steady', 'sounding_table', 'spring_force', 'tank_states']
+__all__: list[str] = ['BeamModel', 'BeamResult', 'BeamSolver', 'BlockLaw', 'BodyMotion', 'BoundaryBinding', 'BoundaryKind', 'CatenarySolution', 'Controller', 'ControllerCommands', 'ControllerSensors', 'CoupledModel', 'CriterionResult', 'DockDecks', 'DockRuleLimits', 'DockVesselLinks', 'DockingBlocks', 'Environment', 'EquilibriumResult', 'FloatingBodyModel', 'FrictionLaw', 'GirderCoupling', 'GirderModel', 'HeightMap', 'Hull', 'HullSections', 'HydrodynamicTable', 'HydrostaticProperties', 'InputError', 'LinkKind', 'LinkSpec', 'MeshError', 'ModifiedPController', 'MooringLineSet', 'MooringLoad', 'NetworkInputs', 'NetworkOptions', 'NetworkSpec', 'NodeKind', 'NodeSpec', 'NormalForce', 'PIController', 'PipeNetwork', 'Plate', 'RigidBodyProperties', 'SavedState', 'ScheduleController', 'ScheduleStep', 'SectionProperties', 'Simulation', 'SpringForce', 'SteadyOptions', 'SteadyReport', 'SteadySolution', 'SteadySolver', 'SteadyStatus', 'Tank', 'TankSet', 'TankState', 'TrajectoryController', 'VesselModel', 'boundary_inflows', 'box_added_mass_estimate', 'box_hydrodynamic_table', 'build_pipe_network', 'catenary', 'check_dock_criteria', 'coriolis_centripetal_force', 'coriolis_centripetal_matrix', 'cross_curves', 'damping_from_critical_fraction', 'darcy_friction_factor', 'dock_freeboards', 'equilibrium', 'gravity_wrench_vector', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hunt_crossley_damping_from_restitution', 'hydrostatics', 'immersion_errors', 'initial_state', 'limit_commands', 'network_boundary_jacobian', 'network_jacobian', 'network_residual', 'newton_euler_residual', 'node_heads', 'normal_force', 'pump_heads', 'rectangle_rotation_coefficient', 'rectangle_translation_coefficient', 'regularised_coulomb_friction', 'restitution_from_hunt_crossley_damping', 'rigid_body_mass_matrix', 'rotation_from_heel_trim_yaw', 'section_properties_from_plates', 'solve_steady', 'sounding_table', 'spring_force', 'tank_states']
 class InputError(ValueError):
     """
     Bad input: the message names the field, the value and what was expected.
@@ -2107,10 +2107,15 @@ class SavedState:
     """
     A complete state of a Simulation (time, DAE state and derivative, commands and malfunctions, the network's solution, the tanks' gates): restore() continues from it. Picklable, so a digital twin can keep it on disk.
     """
-    def __getstate__(self) -> tuple[int, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[bool], list[bool], int, float, tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[bool], list[bool], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], bool], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    def __getstate__(self) -> tuple[int, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[bool], list[bool], int, float, tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[bool], list[bool], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], bool], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], float, bool]:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
+    @property
+    def next_sample(self) -> float:
+        """
+        the controller's next sample (s)
+        """
     @property
     def time(self) -> float:
         """
@@ -2135,6 +2140,14 @@ class Simulation:
     def advance(self, dt: typing.SupportsFloat | typing.SupportsIndex) -> dict:
         """
         run_until(time + dt).
+        """
+    def apply_controller_commands(self, commands: ControllerCommands) -> None:
+        """
+        Apply ControllerCommands now (rad; NaN: unchanged).
+        """
+    def controller_sensors(self) -> ControllerSensors:
+        """
+        The controller sensors now (SI, rad).
         """
     def current_outputs(self) -> dict:
         """
@@ -2171,6 +2184,10 @@ class Simulation:
     def save(self) -> SavedState:
         """
         Everything needed to continue from now.
+        """
+    def set_controller(self, controller: typing.Any) -> None:
+        """
+        Run a built-in controller inside run_until at its sample times (None: remove).
         """
     def set_orifice_area(self, orifice: typing.Any, area: typing.SupportsFloat | typing.SupportsIndex) -> None:
         """
@@ -2215,6 +2232,16 @@ class Simulation:
     @property
     def block_names(self) -> list[str]:
         ...
+    @property
+    def controller(self) -> Controller:
+        """
+        The built-in controller run inside run_until, or None.
+        """
+    @property
+    def controller_samples(self) -> int:
+        """
+        Samples the built-in controller has taken since start().
+        """
     @property
     def fender_names(self) -> list[str]:
         ...
@@ -2272,9 +2299,33 @@ class Simulation:
         ...
 class ControllerSensors:
     """
-    What a controller sees at a sample time (SI, angles in rad).
+    What a controller sees at a sample time (SI, angles in rad; per tank, valve, pump and block in the model's order).
     """
     def __init__(self) -> None:
+        ...
+    @property
+    def block_force(self) -> list[float]:
+        """
+        normal force per block, N
+        """
+    @block_force.setter
+    def block_force(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def block_load_fraction(self) -> float:
+        """
+        the blocks' support / the vessel's weight
+        """
+    @block_load_fraction.setter
+    def block_load_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def deflection(self) -> list[float]:
+        """
+        girder deflection at the stations, m, + up (empty without the girder)
+        """
+    @deflection.setter
+    def deflection(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
     def draft_aft(self) -> float:
@@ -2303,23 +2354,55 @@ class ControllerSensors:
     @property
     def heel(self) -> float:
         """
-        rad
+        rad, + starboard down
         """
     @heel.setter
     def heel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def pump_flow(self) -> list[float]:
+        """
+        m³/s
+        """
+    @pump_flow.setter
+    def pump_flow(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def pump_running(self) -> list[bool]:
+        """
+        effective speed > 0
+        """
+    @pump_running.setter
+    def pump_running(self, arg0: collections.abc.Sequence[bool]) -> None:
+        ...
+    @property
     def pump_speed(self) -> list[float]:
         """
-        fraction of rated
+        effective relative speed
         """
     @pump_speed.setter
     def pump_speed(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
     @property
+    def tank_capacity(self) -> list[float]:
+        """
+        m³
+        """
+    @tank_capacity.setter
+    def tank_capacity(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def tank_flow(self) -> list[float]:
+        """
+        m³/s, + into the tank
+        """
+    @tank_flow.setter
+    def tank_flow(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
     def tank_level(self) -> list[float]:
         """
-        m
+        m, body frame
         """
     @tank_level.setter
     def tank_level(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
@@ -2359,15 +2442,23 @@ class ControllerSensors:
     @property
     def trim(self) -> float:
         """
-        rad
+        rad, + bow down
         """
     @trim.setter
     def trim(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def valve_command(self) -> list[float]:
+        """
+        current command, rad
+        """
+    @valve_command.setter
+    def valve_command(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
     def valve_opening(self) -> list[float]:
         """
-        rad
+        effective, rad
         """
     @valve_opening.setter
     def valve_opening(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
@@ -2375,7 +2466,7 @@ class ControllerSensors:
     @property
     def x_f(self) -> float:
         """
-        Centre of flotation, body x (m).
+        Immersion-error reference point, x (m).
         """
     @x_f.setter
     def x_f(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2383,21 +2474,21 @@ class ControllerSensors:
     @property
     def y_f(self) -> float:
         """
-        Centre of flotation, body y (m).
+        Immersion-error reference point, y (m).
         """
     @y_f.setter
     def y_f(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ControllerCommands:
     """
-    Commands of a controller; NaN means leave unchanged.
+    Commands of a controller; NaN means leave unchanged, an empty list commands none.
     """
-    def __init__(self) -> None:
+    def __init__(self, *, valve_opening: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], pump_speed: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = []) -> None:
         ...
     @property
     def pump_speed(self) -> list[float]:
         """
-        fraction of rated
+        relative speed, one per pump (0 = off)
         """
     @pump_speed.setter
     def pump_speed(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
@@ -2405,20 +2496,149 @@ class ControllerCommands:
     @property
     def valve_opening(self) -> list[float]:
         """
-        rad
+        rad, one per valve
         """
     @valve_opening.setter
     def valve_opening(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
         ...
-class ModifiedPController:
+class Controller:
+    """
+    The controller interface. Subclass it in Python and override compute(sensors) -> ControllerCommands (angles in rad); sample() applies the actuator limits.
+    """
+    def __init__(self, *, sample_time: typing.SupportsFloat | typing.SupportsIndex, valve_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, valve_dead_band: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def check_sizes(self, tanks: typing.SupportsInt | typing.SupportsIndex, valves: typing.SupportsInt | typing.SupportsIndex, pumps: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        Raise unless the controller fits a model with these counts.
+        """
+    def compute(self, sensors: ControllerSensors) -> ControllerCommands:
+        """
+        The law: commands for sensors.
+        """
+    def reset(self) -> None:
+        """
+        Forget the internal state.
+        """
+    def sample(self, sensors: ControllerSensors) -> ControllerCommands:
+        """
+        compute(sensors), then the actuator limits: what the sample loop calls.
+        """
+    @property
+    def sample_time(self) -> float:
+        """
+        s
+        """
+    @sample_time.setter
+    def sample_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def valve_dead_band(self) -> float:
+        """
+        Smallest valve command change made, rad.
+        """
+    @property
+    def valve_rate(self) -> float:
+        """
+        Rate limit of the valve commands, rad/s (0: none).
+        """
+class ModifiedPController(Controller):
     """
     The modified P-controller of PHYSICS.md §7 (angles in rad).
     """
-    def __init__(self, *, gain: typing.SupportsFloat | typing.SupportsIndex, min_opening: typing.SupportsFloat | typing.SupportsIndex, max_opening: typing.SupportsFloat | typing.SupportsIndex, dead_band: typing.SupportsFloat | typing.SupportsIndex, mode: str, tank_valve: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], valve_count: typing.SupportsInt | typing.SupportsIndex, pump_count: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+    def __init__(self, *, gain: typing.SupportsFloat | typing.SupportsIndex, min_opening: typing.SupportsFloat | typing.SupportsIndex, max_opening: typing.SupportsFloat | typing.SupportsIndex, dead_band: typing.SupportsFloat | typing.SupportsIndex, mode: str, tank_valve: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], valve_count: typing.SupportsInt | typing.SupportsIndex, pump_count: typing.SupportsInt | typing.SupportsIndex = 0, idle_flow: typing.SupportsFloat | typing.SupportsIndex = 0.01, sample_time: typing.SupportsFloat | typing.SupportsIndex = 10.0, valve_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, valve_dead_band: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
-    def compute(self, sensors: ControllerSensors) -> ControllerCommands:
+    @property
+    def mode(self) -> str:
+        ...
+class PIController(Controller):
+    """
+    The PI variant of the modified P-controller (angles in rad).
+    """
+    def __init__(self, *, gain: typing.SupportsFloat | typing.SupportsIndex, integral_time: typing.SupportsFloat | typing.SupportsIndex, min_opening: typing.SupportsFloat | typing.SupportsIndex, max_opening: typing.SupportsFloat | typing.SupportsIndex, dead_band: typing.SupportsFloat | typing.SupportsIndex, mode: str, tank_valve: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], valve_count: typing.SupportsInt | typing.SupportsIndex, pump_count: typing.SupportsInt | typing.SupportsIndex = 0, idle_flow: typing.SupportsFloat | typing.SupportsIndex = 0.01, sample_time: typing.SupportsFloat | typing.SupportsIndex = 10.0, valve_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, valve_dead_band: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    @property
+    def integral_time(self) -> float:
         """
-        The commands for these sensors.
+        s
+        """
+    @property
+    def integrals(self) -> list[float]:
+        """
+        The integrals I_i (m·s), one per tank.
+        """
+    @property
+    def mode(self) -> str:
+        ...
+class TrajectoryController(Controller):
+    """
+    The target-draught trajectory controller (angles in rad, draughts in m).
+    """
+    def __init__(self, *, gain: typing.SupportsFloat | typing.SupportsIndex, min_opening: typing.SupportsFloat | typing.SupportsIndex, max_opening: typing.SupportsFloat | typing.SupportsIndex, dead_band: typing.SupportsFloat | typing.SupportsIndex, tank_valve: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], valve_count: typing.SupportsInt | typing.SupportsIndex, pump_count: typing.SupportsInt | typing.SupportsIndex = 0, times: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], drafts: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, draft_gain: typing.SupportsFloat | typing.SupportsIndex, integral_time: typing.SupportsFloat | typing.SupportsIndex, sample_time: typing.SupportsFloat | typing.SupportsIndex = 10.0, valve_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, valve_dead_band: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def reference_draft(self, time: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        T_ref at a time (m; NaN before the first sample).
+        """
+    def reference_slope(self, time: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        dT_ref/dt (m/s).
+        """
+    @property
+    def ceiling(self) -> float:
+        """
+        The last collective ceiling c (rad).
+        """
+    @property
+    def integral(self) -> float:
+        """
+        I (m·s)
+        """
+    @property
+    def start_time(self) -> float:
+        """
+        t0, s
+        """
+class ScheduleStep:
+    """
+    One step of a schedule (SI, angles in rad).
+    """
+    def __init__(self, *, name: str = '', trigger: str = 'after', value: typing.SupportsFloat | typing.SupportsIndex = 0.0, quantity: str = 'draft_mid', tank: typing.SupportsInt | typing.SupportsIndex = -1, valves: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = [], valve_openings: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], pumps: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = [], pump_speeds: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = []) -> None:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def pump_speeds(self) -> list[float]:
+        ...
+    @property
+    def pumps(self) -> list[int]:
+        ...
+    @property
+    def valve_openings(self) -> list[float]:
+        """
+        rad
+        """
+    @property
+    def valves(self) -> list[int]:
+        ...
+class ScheduleController(Controller):
+    """
+    A written procedure: steps fired in order by their triggers.
+    """
+    def __init__(self, steps: collections.abc.Sequence[ScheduleStep], *, valve_count: typing.SupportsInt | typing.SupportsIndex, pump_count: typing.SupportsInt | typing.SupportsIndex, sample_time: typing.SupportsFloat | typing.SupportsIndex = 10.0, valve_rate: typing.SupportsFloat | typing.SupportsIndex = 0.0, valve_dead_band: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    @property
+    def fired_times(self) -> list[float]:
+        """
+        When each step fired (s; NaN: not yet).
+        """
+    @property
+    def steps(self) -> list[ScheduleStep]:
+        ...
+    @property
+    def steps_done(self) -> int:
+        """
+        How many steps have fired.
         """
 def _curves_of_form(hull: typing.Any, drafts: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, rho: typing.SupportsFloat | typing.SupportsIndex = 1025.0, g: typing.SupportsFloat | typing.SupportsIndex = 9.80665) -> dict:
     """
@@ -2524,6 +2744,10 @@ def immersion_errors(sensors: ControllerSensors) -> list[float]:
 def initial_state(network: PipeNetwork, inputs: NetworkInputs) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
     A cold starting state [Q; h].
+    """
+def limit_commands(commands: ControllerCommands, sensors: ControllerSensors, *, valve_rate: typing.SupportsFloat | typing.SupportsIndex, valve_dead_band: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex) -> ControllerCommands:
+    """
+    The commands after the actuator limits (rad/s, rad) for a step of dt s.
     """
 def network_boundary_jacobian(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """

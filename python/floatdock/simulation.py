@@ -495,9 +495,12 @@ def _earth_z(p_body: Sequence[float], z_origin: float, heel: float, trim: float)
 
 # --- running a scenario ------------------------------------------------------------------------
 
-#: A scripted controller: called every ``sample_time`` seconds with the time (s) and the current
-#: outputs (a dict, see ``Simulation.current_outputs``); returns commands
-#: ``{"valve_opening": {name: deg}, "pump_speed": {name: n}}`` (either key optional) or None.
+#: A scripted controller in its dictionary form: called every ``sample_time`` seconds with the
+#: time (s) and the current outputs (a dict, see ``Simulation.current_outputs``); returns
+#: commands ``{"valve_opening": {name: deg}, "pump_speed": {name: n}}`` (either key optional) or
+#: None. A subclass of :class:`floatdock.control.Controller` (``compute(sensors) -> commands``
+#: on the engine's sensor and command structs) and the built-in controllers of
+#: :mod:`floatdock.control` are controllers too.
 Controller = Callable[[float, Mapping[str, Any]], Mapping[str, Mapping[str, float]] | None]
 
 
@@ -524,9 +527,12 @@ def _apply_action(sim: _core.Simulation, action: Any) -> None:
         raise ValueError(f"action: unknown set {kind!r}")
 
 
-def _apply_commands(
-    sim: _core.Simulation, commands: Mapping[str, Mapping[str, float]] | None
-) -> None:
+def _call_scripted(sim: _core.Simulation, controller: Any) -> None:
+    """One sample of a controller scripted in Python, on the engine's sensors or the outputs."""
+    if isinstance(controller, _core.Controller):
+        sim.apply_controller_commands(controller.sample(sim.controller_sensors()))
+        return
+    commands = controller(sim.time, sim.current_outputs())
     if not commands:
         return
     for name, opening in commands.get("valve_opening", {}).items():
@@ -539,6 +545,14 @@ TERMINAL = ("dock_sank", "capsized", "solver_failure")
 
 #: Terminal statuses that Python finds between integrator chunks (floatdock.safety.SlideCheck).
 SLID_OFF = "vessel_slid_off_blocks"
+
+#: The C++ controllers that run inside the engine (Simulation.set_controller).
+BUILT_IN_ENGINES = (
+    _core.ModifiedPController,
+    _core.PIController,
+    _core.TrajectoryController,
+    _core.ScheduleController,
+)
 
 #: Simulated seconds between progress-bar updates (rounded to whole output intervals).
 PROGRESS_CHUNK = 600.0
@@ -680,6 +694,12 @@ def run_scenario(
     the recorded outputs: the run ends at the first output time at which the vessel is off the
     blocks, and the last phase's end is that time). An exception of the engine during the
     integration ends the run as ``solver_failure`` with its message; the data up to then is kept.
+
+    The controller is ``controller`` or else the scenario's ``[control]`` one. A built-in
+    controller (:mod:`floatdock.control`) runs inside the engine (``Simulation.set_controller``):
+    the integrator stops at its sample times in C++. Any other is scripted: called from here at
+    its sample times (multiples of ``sample_time`` — default its ``sample_time`` attribute, else
+    the output interval), at each phase start and after the actions due, which come first.
     """
     from floatdock.safety import SlideCheck
 
@@ -693,18 +713,25 @@ def run_scenario(
         controller = controller_from_settings(scenario.control)
     if controller is not None and hasattr(controller, "bind"):
         controller.bind(sim, assembly)
-    if controller is not None:
+    engine = getattr(controller, "engine", None)
+    if isinstance(controller, BUILT_IN_ENGINES):
+        engine = controller  # a built-in C++ controller built by hand
+    scripted, sample = None, None
+    if engine is not None:
+        if sample_time is not None:
+            engine.sample_time = sample_time
+        sim.set_controller(engine)
+    elif controller is not None:
+        scripted = controller
         sample = sample_time or getattr(controller, "sample_time", None) or interval
-    else:
-        sample = None
     bar = _progress_bar(scenario, progress)
     phases: list[PhaseRecord] = []
     status, message = "completed", ""
     slid_time = math.nan
     if sim.status != "running":
         status, message = sim.status, sim.message
-    # Progress chunks and controller samples end on the output grid (multiples of the output
-    # interval from t = 0) unless a controller's sample time is finer.
+    # Progress chunks end on the output grid (multiples of the output interval from t = 0);
+    # a scripted controller's chunks are its sample times.
     if sample is not None:
         chunk = sample
     else:
@@ -718,8 +745,8 @@ def run_scenario(
         while True:
             while pending and start + pending[0].at <= sim.time + _time_tolerance(sim.time):
                 _apply_action(sim, pending.pop(0))
-            if controller is not None:
-                _apply_commands(sim, controller(sim.time, sim.current_outputs()))
+            if scripted is not None:
+                _call_scripted(sim, scripted)
             target = min(end, (math.floor(sim.time / chunk + 1e-9) + 1) * chunk)
             if pending:
                 target = min(target, start + pending[0].at)
@@ -821,8 +848,10 @@ def simulate(
     scenario
         ``floatdock.load_scenario(path)``.
     controller
-        Optional scripted controller (see :data:`Controller`), called every ``sample_time``
-        seconds (default: its ``sample_time`` attribute, else the output interval).
+        Optional controller replacing the scenario's ``[control]``: a built-in one of
+        :mod:`floatdock.control` (run inside the engine), a :class:`floatdock.control.Controller`
+        subclass or a callable (see :data:`Controller`), called every ``sample_time`` seconds
+        (default: its ``sample_time`` attribute, else the output interval).
     progress
         Show a progress bar over simulated time (tqdm).
     sample_time

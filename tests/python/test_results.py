@@ -292,8 +292,12 @@ SIDE_X = [40.0 + 5.0 * i for i in range(15)]
 
 @pytest.fixture(scope="module")
 def docking() -> tuple[fd.Scenario, xr.Dataset]:
-    """vessel_docking.toml, run to its end (about 3 s of wall time for 2.2 h simulated)."""
-    scenario = fd.load_scenario(SCENARIOS / "vessel_docking.toml")
+    """vessel_docking_manual.toml, run to its end (about 3 s of wall time for 2.2 h simulated).
+
+    The docking without ballast control (vessel_docking.toml's controller is validated in
+    tests/validation/test_ballast_control.py).
+    """
+    scenario = fd.load_scenario(SCENARIOS / "vessel_docking_manual.toml")
     return scenario, _run(scenario)
 
 

@@ -53,7 +53,7 @@ MOORING_WATER_DEPTH = 22.0
 # RV115 (REFERENCE_DOCK.md): 8000 t, LCG 55 m, KG 7.5 m; the rope and fender points of its file
 # were laid out for its origin at dock (20, 0, 6.1) (the file's [mooring] docked_origin).
 VESSEL_MASS, VESSEL_LCG, VESSEL_KG, DOCKED_X = 8.0e6, 55.0, 7.5, 20.0
-VESSEL_SCENARIOS = ("vessel_docking", "vessel_undocking")
+VESSEL_SCENARIOS = ("vessel_docking", "vessel_docking_manual", "vessel_undocking")
 
 
 def capacity(tank: str) -> float:

@@ -55,7 +55,7 @@ def _sweep_file(directory: Path, text: str, name: str = "sweep.toml") -> Path:
 
 def _mini_sweep(directory: Path, duration: str = "20 s") -> Path:
     """Four cheap cases: two explicit cases (a failed pump or none) × two controller gains."""
-    base = _short_scenario(directory, "deballasting_auto", duration)
+    base = _short_scenario(directory, "deballasting_auto_ideal", duration)
     return _sweep_file(
         directory,
         f"""kind = "sweep"
@@ -148,7 +148,7 @@ def test_cases_expand_in_c_order_with_coordinates(tmp_path: Path) -> None:
 
 
 def test_case_files_apply_fields_models_and_shortcuts(tmp_path: Path) -> None:
-    base = _short_scenario(tmp_path, "deballasting_auto", "20 s")
+    base = _short_scenario(tmp_path, "deballasting_auto_ideal", "20 s")
     path = _sweep_file(
         tmp_path,
         f"""kind = "sweep"
@@ -312,7 +312,7 @@ HEAD = 'kind = "sweep"\nname = "bad"\nscenario = "{base}"\n'
 def test_bad_sweep_files_name_file_field_value_and_expectation(
     tmp_path: Path, body: str, build: bool, expected: str
 ) -> None:
-    base = _short_scenario(tmp_path, "deballasting_auto", "20 s")
+    base = _short_scenario(tmp_path, "deballasting_auto_ideal", "20 s")
     message = _error(tmp_path, HEAD.format(base=base) + body, build=build)
     assert expected in message, message
     if "not a valid scenario" in expected:
@@ -348,7 +348,7 @@ def cluster():
 
 def _short_pump_failure_sweep(directory: Path) -> Path:
     """data/sweeps/pump_failure.toml, its base scenario shortened to 20 s."""
-    base = _short_scenario(directory, "deballasting_auto", "20 s")
+    base = _short_scenario(directory, "deballasting_auto_ideal", "20 s")
     text = (SWEEPS / "pump_failure.toml").read_text()
     text, count = re.subn(r'^scenario = ".*"$', f'scenario = "{base}"', text, flags=re.M)
     assert count == 1
@@ -426,7 +426,7 @@ def test_killed_dask_worker_loses_no_case(
 
 
 def test_cases_of_different_lengths_are_padded_with_nan(tmp_path: Path) -> None:
-    base = _short_scenario(tmp_path, "deballasting_auto", "20 s")
+    base = _short_scenario(tmp_path, "deballasting_auto_ideal", "20 s")
     path = _sweep_file(
         tmp_path,
         f"""kind = "sweep"

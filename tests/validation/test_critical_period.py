@@ -63,7 +63,7 @@ from floatdock.simulation import (
 )
 
 ROOT = Path(__file__).resolve().parents[2]
-SCENARIO = ROOT / "data" / "scenarios" / "vessel_docking.toml"
+SCENARIO = ROOT / "data" / "scenarios" / "vessel_docking_manual.toml"  # no ballast control
 
 #: The single block: K07's position in the dock frame (REFERENCE_DOCK.md: keel blocks every
 #: 2.5 m from x = 20 m, the 7th at 35 m), on the centreline.

@@ -1,6 +1,6 @@
 """The pump-failure study of FD150's automatic de-ballasting (issue 8), as a sweep (issue 11).
 
-data/sweeps/pump_failure.toml: deballasting_auto.toml (13.0 m → 2.7 m under the modified
+data/sweeps/pump_failure.toml: deballasting_auto_ideal.toml (13.0 m → 2.7 m under the modified
 P-controller, at most 5 h) with each pump failing at t = 0, alone and with each admissible
 helper (its cross-over valve opened at t = 0), and the no-failure baseline: 13 cases, run once
 on 2 local worker processes: about 10 CPU-minutes (the failure cases take 45-60 s each on a
@@ -94,7 +94,7 @@ def test_every_case_ran_and_conserved_water(study) -> None:
 def test_baseline_is_the_scenario_and_stays_level(study) -> None:
     table = study.study
     base = _row(table, "none", "none")
-    direct = fd.simulate(fd.load_scenario(ROOT / "data/scenarios/deballasting_auto.toml"),
+    direct = fd.simulate(fd.load_scenario(ROOT / "data/scenarios/deballasting_auto_ideal.toml"),
                          progress=False)
     assert base.deballast_time_s == float(direct.time[-1])  # the same run, bit for bit
     assert base.reached

@@ -1,3 +1,7 @@
 # Sources of the control area: the controller interface and the built-in controllers.
 target_sources(floatdock_core PRIVATE
-  controller.cpp)
+  controller.cpp
+  modified_p_controller.cpp
+  pi_controller.cpp
+  schedule_controller.cpp
+  trajectory_controller.cpp)

@@ -4,11 +4,19 @@
 #include <cmath>
 #include <limits>
 #include <string>
-#include <utility>
 
 #include "floatdock/core/errors.hpp"
 
 namespace floatdock::control {
+
+BallastMode resolve_mode(BallastMode mode, const ControllerSensors& s, double idle_flow) {
+  if (mode != BallastMode::kAuto) return mode;
+  double net = 0.0;
+  for (double q : s.tank_flow) net += q;
+  if (net < -idle_flow) return BallastMode::kDeballasting;
+  if (net > idle_flow) return BallastMode::kBallasting;
+  return BallastMode::kAuto;
+}
 
 std::vector<double> immersion_errors(const ControllerSensors& s) {
   if (s.tank_x.size() != s.tank_y.size()) {
@@ -23,52 +31,78 @@ std::vector<double> immersion_errors(const ControllerSensors& s) {
   return e;
 }
 
-ModifiedPController::ModifiedPController(ModifiedPParameters p) : p_(std::move(p)) {
-  if (!(p_.gain >= 0.0) || !std::isfinite(p_.gain)) {
-    throw InputError("modified P-controller: gain must be finite and >= 0");
-  }
-  if (!(p_.dead_band >= 0.0)) {
-    throw InputError("modified P-controller: dead_band must be >= 0");
-  }
-  if (!(p_.min_opening <= p_.max_opening) || !std::isfinite(p_.min_opening) ||
-      !std::isfinite(p_.max_opening)) {
-    throw InputError("modified P-controller: expected finite min_opening <= max_opening");
-  }
-  for (int v : p_.tank_valve) {
-    if (v >= static_cast<int>(p_.valve_count)) {
-      throw InputError("modified P-controller: tank valve index " + std::to_string(v) +
-                       " out of range (" + std::to_string(p_.valve_count) + " valves)");
-    }
-  }
-}
-
-ControllerCommands ModifiedPController::compute(const ControllerSensors& s) const {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  ControllerCommands c;
-  c.valve_opening.assign(p_.valve_count, nan);
-  c.pump_speed.assign(p_.pump_count, nan);
-  if (s.tank_x.size() != p_.tank_valve.size()) {
-    throw InputError("modified P-controller: " + std::to_string(s.tank_x.size()) +
-                     " tanks in the sensors, " + std::to_string(p_.tank_valve.size()) +
-                     " in the tank→valve mapping");
-  }
-  const std::vector<double> e = immersion_errors(s);
+void levelling_errors(const std::vector<double>& e, const std::vector<int>& tank_valve,
+                      BallastMode mode, std::vector<double>& d) {
   double e_max = -std::numeric_limits<double>::infinity();
   double e_min = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < e.size(); ++i) {
-    if (p_.tank_valve[i] < 0) continue;
+    if (tank_valve[i] < 0) continue;
     e_max = std::max(e_max, e[i]);
     e_min = std::min(e_min, e[i]);
   }
+  d.assign(e.size(), 0.0);
   for (std::size_t i = 0; i < e.size(); ++i) {
-    const int v = p_.tank_valve[i];
-    if (v < 0) continue;
-    const double diff = p_.mode == BallastMode::kDeballasting ? e_max - e[i] : e[i] - e_min;
-    const double err = std::max(diff - p_.dead_band, 0.0);
-    c.valve_opening[static_cast<std::size_t>(v)] =
-        std::clamp(p_.max_opening - p_.gain * err, p_.min_opening, p_.max_opening);
+    if (tank_valve[i] < 0) continue;
+    d[i] = mode == BallastMode::kBallasting ? e[i] - e_min : e_max - e[i];
   }
+}
+
+Controller::Controller(double sample_time, ActuatorLimits limits) : limits_(limits) {
+  set_sample_time(sample_time);
+  if (!(std::isfinite(limits_.valve_rate) && limits_.valve_rate >= 0.0)) {
+    throw InputError("controller: valve_rate " + std::to_string(limits_.valve_rate) +
+                     " rad/s; expected a finite rate >= 0 (0: no limit)");
+  }
+  if (!(std::isfinite(limits_.valve_dead_band) && limits_.valve_dead_band >= 0.0)) {
+    throw InputError("controller: valve_dead_band " + std::to_string(limits_.valve_dead_band) +
+                     " rad; expected a finite angle >= 0");
+  }
+}
+
+Controller::~Controller() = default;
+
+void Controller::set_sample_time(double sample_time) {
+  if (!(std::isfinite(sample_time) && sample_time > 0.0)) {
+    throw InputError("controller: sample_time " + std::to_string(sample_time) +
+                     " s; expected a positive time");
+  }
+  sample_time_ = sample_time;
+}
+
+void Controller::reset() { sampled_ = false; }
+
+void Controller::check_sizes(std::size_t, std::size_t, std::size_t) const {}
+
+ControllerCommands Controller::sample(const ControllerSensors& s) {
+  ControllerCommands c = compute(s);
+  const double dt = sampled_ ? std::max(s.time - last_sample_, 0.0) : sample_time_;
+  limit_commands(c, s, limits_, dt);
+  last_sample_ = s.time;
+  sampled_ = true;
   return c;
+}
+
+void limit_commands(ControllerCommands& c, const ControllerSensors& s, const ActuatorLimits& limits,
+                    double dt) {
+  if (limits.valve_rate <= 0.0 && limits.valve_dead_band <= 0.0) return;
+  const std::vector<double>& now = s.valve_command.empty() ? s.valve_opening : s.valve_command;
+  if (now.size() != c.valve_opening.size()) {
+    throw InputError("controller: " + std::to_string(c.valve_opening.size()) +
+                     " valve commands for " + std::to_string(now.size()) +
+                     " valves in the sensors; expected one per valve");
+  }
+  const double step = limits.valve_rate > 0.0 ? limits.valve_rate * dt
+                                              : std::numeric_limits<double>::infinity();
+  for (std::size_t v = 0; v < now.size(); ++v) {
+    double& cmd = c.valve_opening[v];
+    if (std::isnan(cmd)) continue;
+    const double change = cmd - now[v];
+    if (std::abs(change) < limits.valve_dead_band) {
+      cmd = std::numeric_limits<double>::quiet_NaN();
+    } else if (std::abs(change) > step) {
+      cmd = now[v] + std::copysign(step, change);
+    }
+  }
 }
 
 }  // namespace floatdock::control

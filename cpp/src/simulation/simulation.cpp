@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "floatdock/core/errors.hpp"
 #include "floatdock/core/rotation.hpp"
@@ -41,6 +42,11 @@ void SimulationOptions::validate() const {
 
 namespace {
 
+template <typename Vector>
+void copy_to(const Vector& v, std::vector<double>& out) {
+  out.assign(v.data(), v.data() + v.size());
+}
+
 IdaOptions ida_options(const SimulationOptions& options, const CoupledSystem& system) {
   IdaOptions ida;
   ida.relative_tolerance = options.relative_tolerance;
@@ -64,6 +70,16 @@ Simulation::Simulation(CoupledModel model, const SimulationOptions& options) : o
   integrator_ = std::make_unique<IdaIntegrator>(*system_, ida_options(options_, *system_));
   y_.setZero(system_->size());
   yp_.setZero(system_->size());
+  // The sensors' static part: the tanks' plan centroids and capacities; their mean centroid is
+  // the immersion errors' reference point (the laws use only differences, in which it cancels).
+  const auto& tanks = system_->model().tanks.tanks();
+  for (const auto& tank : tanks) {
+    sensors_.tank_x.push_back(tank.plan_centroid().x());
+    sensors_.tank_y.push_back(tank.plan_centroid().y());
+    sensors_.tank_capacity.push_back(tank.capacity());
+    sensors_.x_f += tank.plan_centroid().x() / static_cast<double>(tanks.size());
+    sensors_.y_f += tank.plan_centroid().y() / static_cast<double>(tanks.size());
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -97,9 +113,18 @@ void Simulation::start(double t0, const Eigen::Vector3d& p_WDo_W, const Eigen::Q
   yp_ = integrator_->yp();
   record(t0);
   next_output_ = t0 + options_.output_interval;
+  next_sample_ = t0;
+  sample_pending_ = true;
+  samples_ = 0;
+  if (controller_) controller_->reset();
 }
 
 void Simulation::set_valve_command(int valve, double opening) {
+  sample_pending_ = true;  // a controller answers an outside command at once
+  command_valve(valve, opening);
+}
+
+void Simulation::command_valve(int valve, double opening) {
   auto& c = system_->commands();
   if (valve < 0 || valve >= c.valve_opening.size())
     throw InputError("valve index " + std::to_string(valve) + " out of range");
@@ -112,6 +137,11 @@ void Simulation::set_valve_command(int valve, double opening) {
 }
 
 void Simulation::set_pump_speed(int pump, double speed) {
+  sample_pending_ = true;
+  command_pump(pump, speed);
+}
+
+void Simulation::command_pump(int pump, double speed) {
   auto& c = system_->commands();
   if (pump < 0 || pump >= c.pump_speed.size())
     throw InputError("pump index " + std::to_string(pump) + " out of range");
@@ -123,6 +153,7 @@ void Simulation::set_pump_speed(int pump, double speed) {
 }
 
 void Simulation::set_pump_failed(int pump, bool failed) {
+  sample_pending_ = true;
   auto& c = system_->commands();
   if (pump < 0 || pump >= static_cast<int>(c.pump_failed.size()))
     throw InputError("pump index " + std::to_string(pump) + " out of range");
@@ -132,6 +163,7 @@ void Simulation::set_pump_failed(int pump, bool failed) {
 }
 
 void Simulation::set_valve_stuck(int valve, bool stuck, double opening) {
+  sample_pending_ = true;
   auto& c = system_->commands();
   if (valve < 0 || valve >= static_cast<int>(c.valve_stuck.size()))
     throw InputError("valve index " + std::to_string(valve) + " out of range");
@@ -147,12 +179,14 @@ void Simulation::set_valve_stuck(int valve, bool stuck, double opening) {
 }
 
 void Simulation::set_power_loss(bool lost) {
+  sample_pending_ = true;
   if (system_->commands().power_loss == lost) return;
   system_->commands().power_loss = lost;
   dirty_ = true;
 }
 
 void Simulation::set_orifice_area(int orifice, double area) {
+  sample_pending_ = true;
   auto& c = system_->commands();
   if (orifice < 0 || orifice >= c.orifice_area.size())
     throw InputError("orifice index " + std::to_string(orifice) + " out of range");
@@ -165,6 +199,79 @@ void Simulation::set_orifice_area(int orifice, double area) {
 
 void Simulation::set_stop_conditions(std::vector<StopCondition> conditions) {
   system_->set_stop_conditions(std::move(conditions));
+  sample_pending_ = true;  // a new phase
+}
+
+void Simulation::set_controller(std::shared_ptr<control::Controller> controller) {
+  if (controller) {
+    const auto& net = system_->model().network;
+    controller->check_sizes(system_->model().tanks.size(), net.valve_links.size(),
+                            net.pump_links.size());
+  }
+  controller_ = std::move(controller);
+  sample_pending_ = true;
+}
+
+const control::ControllerSensors& Simulation::controller_sensors() {
+  require_started("controller_sensors");
+  system_->evaluate_outputs(y_, yp_, sample_outputs_);
+  const CoupledOutputs& o = sample_outputs_;
+  control::ControllerSensors& s = sensors_;
+  s.time = integrator_->t();
+  s.heel = o.heel;
+  s.trim = o.trim;
+  s.draft_mid = o.draft_mid;
+  s.draft_aft = o.draft_aft;
+  s.draft_fwd = o.draft_fwd;
+  copy_to(o.tank_volume, s.tank_volume);
+  copy_to(o.tank_level, s.tank_level);
+  copy_to(o.tank_flow, s.tank_flow);
+  copy_to(o.valve_opening, s.valve_opening);
+  copy_to(o.valve_command, s.valve_command);
+  copy_to(o.pump_speed, s.pump_speed);
+  copy_to(o.pump_flow, s.pump_flow);
+  s.pump_running.assign(static_cast<std::size_t>(o.pump_speed.size()), false);
+  for (Eigen::Index k = 0; k < o.pump_speed.size(); ++k) {
+    s.pump_running[static_cast<std::size_t>(k)] = o.pump_speed[k] > 0.0;
+  }
+  copy_to(o.block_force, s.block_force);
+  s.block_load_fraction = o.block_load_fraction;
+  copy_to(o.girder.deflection, s.deflection);  // empty without a girder
+  return s;
+}
+
+void Simulation::apply_controller_commands(const control::ControllerCommands& commands) {
+  const auto& net = system_->model().network;
+  auto check = [](std::size_t size, std::size_t expected, const char* what) {
+    if (size != 0 && size != expected) {
+      throw InputError(std::string("controller commands: ") + std::to_string(size) + " " + what +
+                       " entries; expected " + std::to_string(expected) + " (one per " + what +
+                       ") or none");
+    }
+  };
+  check(commands.valve_opening.size(), net.valve_links.size(), "valve");
+  check(commands.pump_speed.size(), net.pump_links.size(), "pump");
+  for (std::size_t v = 0; v < commands.valve_opening.size(); ++v) {
+    if (!std::isnan(commands.valve_opening[v])) {
+      command_valve(static_cast<int>(v), commands.valve_opening[v]);
+    }
+  }
+  for (std::size_t k = 0; k < commands.pump_speed.size(); ++k) {
+    if (!std::isnan(commands.pump_speed[k])) {
+      command_pump(static_cast<int>(k), commands.pump_speed[k]);
+    }
+  }
+}
+
+// One sample of the built-in controller at the current time; the next is at the next multiple
+// of the sample time.
+void Simulation::take_sample() {
+  const double t = integrator_->t();
+  apply_controller_commands(controller_->sample(controller_sensors()));
+  const double ts = controller_->sample_time();
+  next_sample_ = (std::floor(t / ts + 1e-9) + 1.0) * ts;
+  sample_pending_ = false;
+  ++samples_;
 }
 
 // A command change is a discontinuity of the algebraic equations: restart IDA there with the
@@ -232,6 +339,9 @@ RunResult Simulation::run_until(double t_end, bool record_end) {
                      " s; expected a time after the current time " + std::to_string(now) + " s");
   }
   status_ = SimulationStatus::kRunning;
+  const double tolerance = 1e-9 * std::max(1.0, std::abs(t_end));
+  // A controller sample due now (a new phase, outside commands, or the grid) comes first.
+  if (controller_ && (sample_pending_ || now >= next_sample_ - tolerance)) take_sample();
   apply_commands();
   if (status_ == SimulationStatus::kSolverFailure) {
     record(integrator_->t());
@@ -241,21 +351,32 @@ RunResult Simulation::run_until(double t_end, bool record_end) {
     return result;
   }
   integrator_->set_stop_time(t_end);
-  const double tolerance = 1e-9 * std::max(1.0, std::abs(t_end));
   while (true) {
-    const double target = std::min(next_output_, t_end);
+    // A sample time is an output time of IDA (its interpolant there, like the recorded
+    // outputs); only when the controller changes a command does the integrator restart there.
+    double target = std::min(next_output_, t_end);
+    if (controller_) target = std::min(target, next_sample_);
     const IdaResult step = integrator_->advance(target);
     y_ = integrator_->y();
     yp_ = integrator_->yp();
     const double t = step.t;
     if (step.status == IdaStatus::kSuccess || step.status == IdaStatus::kTstopReached) {
-      if (std::abs(t - next_output_) <= tolerance) {
+      const bool at_output = std::abs(t - next_output_) <= tolerance;
+      if (at_output) {
         record(t);
         next_output_ += options_.output_interval;
-        if (std::abs(t - t_end) <= tolerance) break;
-      } else if (std::abs(t - t_end) <= tolerance) {
-        if (record_end) record(t);
-        break;
+      }
+      if (std::abs(t - t_end) <= tolerance) {
+        if (!at_output && record_end) record(t);
+        break;  // a sample due now is taken at the start of the next run
+      }
+      if (controller_ && std::abs(t - next_sample_) <= tolerance) {
+        take_sample();
+        apply_commands();
+        if (status_ == SimulationStatus::kSolverFailure) {
+          record(t);
+          break;
+        }
       }
       continue;
     }
@@ -375,6 +496,8 @@ SavedState Simulation::save() const {
   s.tank_takes = system_->tank_takes();
   s.status = status_;
   s.next_output = next_output_;
+  s.next_sample = next_sample_;
+  s.sample_pending = sample_pending_;
   return s;
 }
 
@@ -400,6 +523,8 @@ void Simulation::restore(const SavedState& saved) {
   status_ = saved.status;
   message_.clear();
   next_output_ = saved.next_output;
+  next_sample_ = saved.next_sample;
+  sample_pending_ = saved.sample_pending;
   dirty_ = false;
 }
 

@@ -40,10 +40,13 @@ from floatdock.io.units import (
     AREA,
     DENSITY,
     DIMENSIONLESS,
+    FLOW_RATE,
     LENGTH,
     MASS,
     TIME,
+    VELOCITY,
     VOLUME,
+    Dimension,
     UnitError,
     describe,
     to_si,
@@ -428,9 +431,176 @@ GIRDER_COUPLING_TABLE = Table(
     what="a [girder] table",
 )
 
+# --- [control] ---------------------------------------------------------------------------------
+
+#: Degrees per second (a valve command's rate limit).
+ANGULAR_SPEED = Dimension(time=-1, angle=1)
+
+#: What a schedule step's ``when`` can watch, with the dimension of its value; the tank
+#: quantities need a ``tank``.
+SCHEDULE_QUANTITIES: Mapping[str, Dimension] = MappingProxyType(
+    {
+        "draft_mid": LENGTH,
+        "draft_aft": LENGTH,
+        "draft_fwd": LENGTH,
+        "heel": ANGLE,
+        "trim": ANGLE,
+        "abs_heel": ANGLE,
+        "abs_trim": ANGLE,
+        "block_load_fraction": DIMENSIONLESS,
+        "tank_volume": VOLUME,
+        "tank_level": LENGTH,
+        "tank_fill": DIMENSIONLESS,
+    }
+)
+_TANK_QUANTITIES = ("tank_volume", "tank_level", "tank_fill")
+
+
+@dataclass(frozen=True)
+class Raw:
+    """Any value, converted later by the loader (its kind depends on another key)."""
+
+    what: str
+
+    def describe(self) -> str:
+        """The expectation."""
+        return self.what
+
+    def convert(self, value: object) -> object:
+        """The value as written."""
+        return value
+
+
+WHEN_TABLE = Table(
+    fields=(
+        Field("quantity", Choice(tuple(SCHEDULE_QUANTITIES)), doc="the sensor quantity watched"),
+        Field("below", Raw("a value of the quantity"), required=False, doc="fires when below"),
+        Field("above", Raw("a value of the quantity"), required=False, doc="fires when above"),
+        Field(
+            "tank",
+            Text(name=True, what="a tank name"),
+            required=False,
+            doc="the tank of tank_volume, tank_level, tank_fill",
+        ),
+    ),
+    what="a when table { quantity = ..., below = ... | above = ..., tank = ... }",
+)
+
+STEP_TABLE = Table(
+    fields=(
+        Field("name", Text(what="a step name"), required=False, default=""),
+        Field("at", Quantity(TIME, "nonnegative"), required=False, doc="s after the start"),
+        Field(
+            "after",
+            Quantity(TIME, "nonnegative"),
+            required=False,
+            doc="s after the previous step fired (default 0 when no trigger is given)",
+        ),
+        Field("when", WHEN_TABLE, required=False, doc="a sensor condition"),
+        Field(
+            "valve_opening",
+            Settings(_OPENING, "valve names or selectors = openings (deg) in [0, 90]"),
+            required=False,
+            default=(),
+            doc="deg",
+        ),
+        Field(
+            "pump_speed",
+            Settings(_SPEED, "pump names or selectors = relative speeds ≥ 0"),
+            required=False,
+            default=(),
+            doc="relative speed (0 stops the pump)",
+        ),
+    ),
+    what="a [[control.step]] table",
+)
+
+_LEVELLING = (
+    Field(
+        "gain",
+        Quantity(DIMENSIONLESS, "nonnegative"),
+        required=False,
+        default=1000.0,
+        doc="K_p, deg of valve opening per m of local immersion error",
+    ),
+    Field("min_opening", _OPENING, required=False, default=10.0, doc="θ_min, deg"),
+    Field("max_opening", _OPENING, required=False, default=90.0, doc="θ_max, deg"),
+    Field(
+        "dead_band",
+        Quantity(LENGTH, "nonnegative"),
+        required=False,
+        default=0.005,
+        doc="m: immersion differences below it leave the valves fully open",
+    ),
+)
+_MODE = (
+    Field(
+        "mode",
+        Choice(("deballasting", "ballasting", "auto")),
+        required=False,
+        default="deballasting",
+        doc="de-ballasting drains the deepest tanks fastest; ballasting fills the highest; "
+        "auto: from the sign of the net tank flow",
+    ),
+    Field(
+        "idle_flow",
+        Quantity(FLOW_RATE, "positive"),
+        required=False,
+        default=0.01,
+        doc="m³/s: mode auto leaves the valves alone while |net tank flow| is below it",
+    ),
+)
+
+_INTEGRAL = (
+    Field(
+        "integral_time",
+        Quantity(TIME, "positive"),
+        required=False,
+        default=300.0,
+        doc="T_i, s: the integral term is K_p J_i / T_i",
+    ),
+)
+_PLAN = (
+    Field(
+        "draft_rate",
+        Quantity(VELOCITY),
+        required=False,
+        doc='the planned rate of change of draft_mid ("-5 cm/min": rising)',
+    ),
+    Field(
+        "draft_table",
+        ArrayOf(
+            Table(
+                fields=(
+                    Field("time", Quantity(TIME, "nonnegative"), doc="s after the start"),
+                    Field("draft", Quantity(LENGTH, "positive"), doc="m"),
+                ),
+                what="a { time = ..., draft = ... } point",
+            ),
+            min_size=2,
+        ),
+        required=False,
+        default=(),
+        doc="the planned draft_mid at times after the start (held beyond the ends)",
+    ),
+    Field(
+        "draft_gain",
+        Quantity(DIMENSIONLESS, "nonnegative"),
+        required=False,
+        default=1000.0,
+        doc="K_T, deg of collective throttling per m ahead of the plan",
+    ),
+    Field(
+        "draft_integral_time",
+        Quantity(TIME, "positive"),
+        required=False,
+        default=300.0,
+        doc="T_T, s, of the collective throttling",
+    ),
+)
+
 CONTROL_TABLE = Table(
     fields=(
-        Field("type", Choice(("modified_p",)), doc='"modified_p": PHYSICS.md §7'),
         Field(
             "sample_time",
             Quantity(TIME, "positive"),
@@ -439,33 +609,29 @@ CONTROL_TABLE = Table(
             doc="s: the controller runs (and the integrator stops) every sample_time",
         ),
         Field(
-            "gain",
-            Quantity(DIMENSIONLESS, "nonnegative"),
+            "valve_rate",
+            Quantity(ANGULAR_SPEED, "nonnegative"),
             required=False,
-            default=1000.0,
-            doc="K_p, deg of valve opening per m of local immersion error",
+            default=0.0,
+            doc="deg/s: the largest change of a valve command per second; 0 = no limit",
         ),
         Field(
-            "min_opening", _OPENING, required=False, default=10.0, doc="θ_min, deg"
-        ),
-        Field(
-            "max_opening", _OPENING, required=False, default=90.0, doc="θ_max, deg"
-        ),
-        Field(
-            "dead_band",
-            Quantity(LENGTH, "nonnegative"),
+            "command_dead_band",
+            Quantity(ANGLE, "nonnegative"),
             required=False,
-            default=0.005,
-            doc="m: immersion differences below it leave the valves fully open",
-        ),
-        Field(
-            "mode",
-            Choice(("deballasting", "ballasting")),
-            required=False,
-            default="deballasting",
-            doc="de-ballasting drains the deepest tanks fastest; ballasting fills the highest",
+            default=0.0,
+            doc="deg: valve command changes smaller than this are not made",
         ),
     ),
+    variant_key="type",
+    variants={
+        "modified_p": (*_LEVELLING, *_MODE),
+        "pi": (*_LEVELLING, *_MODE, *_INTEGRAL),
+        "trajectory": (*_LEVELLING, *_PLAN),
+        "schedule": (
+            Field("step", ArrayOf(STEP_TABLE, min_size=1), doc="the procedure, in order"),
+        ),
+    },
     what="a [control] table",
 )
 
@@ -678,20 +844,53 @@ class Limits:
 
 
 @dataclass(frozen=True)
-class ControlSettings:
-    """A built-in ballast controller ([control]); angles in degrees, lengths in m.
+class ControlStep:
+    """One step of a schedule controller's procedure ([[control.step]]).
 
-    ``type`` "modified_p": the modified P-controller of PHYSICS.md §7 on every tank's
-    ``<TANK>.valve`` (``floatdock.control.ModifiedPController``), run every ``sample_time`` s.
+    ``trigger``: ``"at"`` (``value`` s after the controller's start), ``"after"`` (``value`` s
+    after the previous step fired), ``"below"`` / ``"above"`` (``quantity`` below / above
+    ``value``: m, deg, m³ or a fraction; ``tank`` for the tank quantities). ``valve_opening``
+    (deg) and ``pump_speed`` map resolved names (network file order) to what the step sets.
+    """
+
+    name: str
+    trigger: str
+    value: float
+    quantity: str | None
+    tank: str | None
+    valve_opening: Mapping[str, float]
+    pump_speed: Mapping[str, float]
+
+
+@dataclass(frozen=True)
+class ControlSettings:
+    """A built-in ballast controller ([control]); angles in degrees, lengths in m, SI otherwise.
+
+    ``type``: "modified_p" (the modified P-controller of PHYSICS.md §7 on every tank's
+    ``<TANK>.valve``), "pi" (its PI variant, ``integral_time``), "trajectory" (the mean draught
+    follows ``draft_rate`` m/s or ``draft_table`` ((s, m), ...), ``draft_gain`` deg/m,
+    ``draft_integral_time`` s) or "schedule" (``steps``); see ``floatdock.control`` and
+    docs/control.md. Every type runs every ``sample_time`` s and limits its valve commands to
+    ``valve_rate`` deg/s (0: no limit) and changes of at least ``command_dead_band`` deg.
+    Fields that do not apply to the type keep their defaults.
     """
 
     type: str
     sample_time: float
-    gain: float          # deg of valve opening per m of immersion error
-    min_opening: float   # deg
-    max_opening: float   # deg
-    dead_band: float     # m
-    mode: str            # "deballasting" or "ballasting"
+    gain: float = 1000.0          # deg of valve opening per m of immersion error
+    min_opening: float = 10.0     # deg
+    max_opening: float = 90.0     # deg
+    dead_band: float = 0.005      # m
+    mode: str = "deballasting"    # "deballasting", "ballasting" or "auto"
+    idle_flow: float = 0.01       # m³/s
+    valve_rate: float = 0.0       # deg/s
+    command_dead_band: float = 0.0  # deg
+    integral_time: float = 300.0  # s (pi)
+    draft_rate: float | None = None  # m/s (trajectory)
+    draft_table: tuple[tuple[float, float], ...] = ()  # (s, m) (trajectory)
+    draft_gain: float = 1000.0    # deg per m (trajectory)
+    draft_integral_time: float = 300.0  # s (trajectory)
+    steps: tuple[ControlStep, ...] = ()  # (schedule)
 
 
 @dataclass(frozen=True)
@@ -1047,7 +1246,7 @@ def load_scenario(path: str | Path) -> Scenario:
         limits=limits,
         phases=phases,
         vessel=vessel,
-        control=_control(root),
+        control=_control(root, resolver),
         girder_coupling=_girder_coupling(root, dock),
     )
 
@@ -1064,20 +1263,93 @@ def _girder_coupling(root: Record, dock: DockModel) -> str:
     return coupling
 
 
-def _control(root: Record) -> ControlSettings | None:
+def _control(root: Record, resolver: _Resolver) -> ControlSettings | None:
     record = root["control"]
     if record is None:
         return None
-    if record["min_opening"] > record["max_opening"]:
-        raise record.error("min_opening", "expected at most max_opening")
-    return ControlSettings(
-        record["type"],
-        record["sample_time"],
-        record["gain"],
-        record["min_opening"],
-        record["max_opening"],
-        record["dead_band"],
-        record["mode"],
+    kind = record["type"]
+    values: dict[str, Any] = {
+        key: record[key]
+        for key in ("sample_time", "valve_rate", "command_dead_band")
+    }
+    if kind in ("modified_p", "pi", "trajectory"):
+        if record["min_opening"] > record["max_opening"]:
+            raise record.error("min_opening", "expected at most max_opening")
+        for key in ("gain", "min_opening", "max_opening", "dead_band"):
+            values[key] = record[key]
+    if kind in ("modified_p", "pi"):
+        values["mode"] = record["mode"]
+        values["idle_flow"] = record["idle_flow"]
+    if kind == "pi":
+        values["integral_time"] = record["integral_time"]
+    if kind == "trajectory":
+        rate, table = record["draft_rate"], record["draft_table"]
+        if (rate is None) == (not table):
+            raise record.error(
+                "draft_rate" if rate is not None else None,
+                "expected exactly one of draft_rate (a planned rate of change of draft_mid) and "
+                "draft_table (planned draughts at times)",
+            )
+        points = tuple((p["time"], p["draft"]) for p in table)
+        for index in range(1, len(points)):
+            if points[index][0] <= points[index - 1][0]:
+                raise table[index].error("time", "expected times strictly increasing")
+        values.update(
+            draft_rate=rate,
+            draft_table=points,
+            draft_gain=record["draft_gain"],
+            draft_integral_time=record["draft_integral_time"],
+            mode="auto",
+        )
+    if kind == "schedule":
+        values["steps"] = tuple(_step(step, resolver) for step in record["step"])
+    return ControlSettings(kind, **values)
+
+
+def _step(record: Record, resolver: _Resolver) -> ControlStep:
+    triggers = [key for key in ("at", "after", "when") if record.given(key)]
+    if len(triggers) > 1:
+        raise record.error(
+            triggers[1], f"and {triggers[0]} both given; expected one trigger (at, after or when)"
+        )
+    trigger, value, quantity, tank = "after", 0.0, None, None
+    if triggers and triggers[0] in ("at", "after"):
+        trigger, value = triggers[0], record[triggers[0]]
+    elif triggers:
+        when: Record = record["when"]
+        quantity = when["quantity"]
+        sides = [key for key in ("below", "above") if when.given(key)]
+        if len(sides) != 1:
+            raise when.error(None, "expected exactly one of below and above")
+        trigger = sides[0]
+        bound = (0.0, 1.0) if quantity == "tank_fill" else "any"
+        value = validate(when[trigger], Quantity(SCHEDULE_QUANTITIES[quantity], bound), when.where,
+                         trigger)
+        tank = when["tank"]
+        if quantity in _TANK_QUANTITIES:
+            if tank is None:
+                raise when.error("tank", f"missing; {quantity} needs the tank (a tank name)")
+            try:
+                names, _ = resolver.resolve("tank", tank)
+            except UnitError as error:
+                raise when.error("tank", str(error)) from None
+            if len(names) != 1:
+                raise when.error("tank", "selects several tanks; expected one tank name")
+            tank = names[0]
+        elif tank is not None:
+            raise when.error("tank", f"is used only with {', '.join(_TANK_QUANTITIES)}")
+    valves = _settings(record, ("valve_opening",), "valve", resolver)
+    pumps = _settings(record, ("pump_speed",), "pump", resolver)
+    if not valves and not pumps:
+        raise record.error(None, "sets nothing; expected valve_opening and/or pump_speed")
+    return ControlStep(
+        record["name"],
+        trigger,
+        value,
+        quantity,
+        tank,
+        MappingProxyType({name: entry.value for name, entry in valves.items()}),
+        MappingProxyType({name: entry.value for name, entry in pumps.items()}),
     )
 
 
@@ -1330,9 +1602,11 @@ __all__ = [
     "ACTION_TABLE",
     "CONTROL_TABLE",
     "SCENARIO_SCHEMA",
+    "SCHEDULE_QUANTITIES",
     "STOP_QUANTITIES",
     "Action",
     "ControlSettings",
+    "ControlStep",
     "InitialState",
     "Limits",
     "ModelError",

@@ -11,6 +11,18 @@
 /// `run_until` / `advance`, read `current_outputs`, `save` and `restore` the whole state.
 /// Scenario files are run by python/floatdock/simulation.py on top of it (Python loops over
 /// the scenario's actions, never over time steps).
+///
+/// A built-in controller (`set_controller`, floatdock/control) runs inside `run_until`: the
+/// integrator stops at every sample time k·T_s (k integer, T_s the controller's sample time)
+/// and, after any command set from outside or a new phase (`set_stop_conditions`), at the
+/// start of the next `run_until` — so that the actions of a phase come first and the
+/// controller answers them at once. A sample reads the sensors (`controller_sensors`) at IDA's
+/// solution there (its interpolant, as for the outputs), calls `Controller::sample` and applies
+/// its commands (NaN: unchanged); only a changed command is a discontinuity (IDA restarts at the
+/// sample time), so samples that change nothing cost no restart. A sample
+/// due exactly at a run's end time is taken at the start of the next run, after the actions
+/// due then. Controllers scripted in Python are called by the Python layer between
+/// `run_until` calls on the same sensors (`controller_sensors`, `apply_controller_commands`).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -19,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "floatdock/control/controller.hpp"
 #include "floatdock/simulation/coupled_system.hpp"
 #include "floatdock/simulation/ida_integrator.hpp"
 
@@ -79,6 +92,8 @@ struct SavedState {
   std::vector<char> tank_gives, tank_takes;  ///< the tanks' discrete gates
   SimulationStatus status = SimulationStatus::kRunning;  ///< the status then
   double next_output = 0.0;          ///< next output time (s)
+  double next_sample = 0.0;          ///< the controller's next sample time (s)
+  bool sample_pending = false;       ///< a controller sample is due at the next run_until
 };
 
 /// A running simulation (not copyable).
@@ -110,8 +125,25 @@ class Simulation {
   void set_valve_stuck(int valve, bool stuck, double opening);  ///< stuck at `opening`
   void set_power_loss(bool lost);                        ///< every pump stops
   void set_orifice_area(int orifice, double area);       ///< a hole's current area
-  /// The phase's stop conditions (at most kMaxStopConditions).
+  /// The phase's stop conditions (at most kMaxStopConditions). A controller samples at the
+  /// start of the next run_until (a new phase).
   void set_stop_conditions(std::vector<StopCondition> conditions);
+
+  // --- the built-in controller (see the file comment) ---
+  /// Runs `controller` at its sample times from the next run_until on (the first sample at its
+  /// start); nullptr removes it. Throws InputError when it does not fit the model
+  /// (Controller::check_sizes). The controller's own state is not part of save()/restore().
+  void set_controller(std::shared_ptr<control::Controller> controller);
+  /// The controller run inside run_until (nullptr: none).
+  const std::shared_ptr<control::Controller>& controller() const { return controller_; }
+  /// The sensors now: outputs, tank geometry (plan centroids; their mean is the reference
+  /// point x_f, y_f — the laws use only differences of the immersion errors), capacities.
+  const control::ControllerSensors& controller_sensors();
+  /// Applies a controller's commands now (NaN entries: unchanged; empty vectors: none).
+  /// InputError on wrong lengths or values out of range.
+  void apply_controller_commands(const control::ControllerCommands& commands);
+  /// Samples taken by the built-in controller since start().
+  long controller_samples() const { return samples_; }
 
   /// Integrates to t_end (> current time), recording outputs at every output time on the way
   /// and, when `record_end`, the state at t_end. Stops earlier at a stop condition or a
@@ -160,10 +192,19 @@ class Simulation {
   Eigen::VectorXd monitor_previous_, monitor_current_;
   double monitor_time_ = 0.0;
   bool monitor_valid_ = false;
+  std::shared_ptr<control::Controller> controller_;
+  double next_sample_ = 0.0;
+  bool sample_pending_ = false;
+  long samples_ = 0;
+  control::ControllerSensors sensors_;  // static geometry filled once
+  CoupledOutputs sample_outputs_;
 
   void require_started(const char* what) const;
   void apply_commands();
   void record(double t);
+  void command_valve(int valve, double opening);
+  void command_pump(int pump, double speed);
+  void take_sample();
 };
 
 }  // namespace floatdock::simulation
