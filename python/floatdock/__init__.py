@@ -88,11 +88,11 @@ __version__: str = _core_version
 
 
 def __getattr__(name: str) -> object:
-    """Load ``floatdock.results`` and ``floatdock.report`` on first use.
+    """Load ``floatdock.results``, ``report``, ``safety``, ``studies`` and ``sweep`` on first use.
 
-    They import xarray and matplotlib, which ``import floatdock`` does not need.
+    They import xarray, matplotlib and pandas, which ``import floatdock`` does not need.
     """
-    if name in ("results", "report"):
+    if name in ("results", "report", "safety", "studies", "sweep"):
         import importlib
 
         return importlib.import_module(f"floatdock.{name}")

@@ -75,7 +75,7 @@ def _run(args: argparse.Namespace) -> int:
     print()
     print(f"results       {results}")
     if not args.no_report:
-        print(f"report        {write_report(ds, out)}")
+        print(f"report        {write_report(ds, out, scenario=scenario)}")
     if status != "completed":
         print(
             f"floatdock run: the run ended with status {status}"
@@ -214,6 +214,34 @@ def _vessel_report(vessel: fd.io.VesselModel) -> str:
     return "\n".join(lines)
 
 
+def _sweep_report(path: Path) -> str:
+    """Check a sweep file: every case is written and loaded as ``floatdock sweep`` would.
+
+    A case that is not a valid scenario raises the ModelError that names the sweep file, the
+    case and the settings it makes.
+    """
+    import tempfile
+
+    from floatdock.sweep import load_sweep
+    from floatdock.sweep.cases import CaseBuilder
+
+    sweep = load_sweep(path)
+    builder = CaseBuilder(sweep)
+    cases = sweep.expand()
+    with tempfile.TemporaryDirectory() as folder:
+        for case in cases:
+            builder.check(case, builder.write(case, Path(folder) / case.key))
+    lines = [
+        f"sweep '{sweep.name}' ({sweep.source})",
+        f"  base scenario {sweep.scenario}",
+        f"  {sweep.size} cases over {', '.join(sweep.dims)} (shape "
+        f"{' x '.join(str(n) for n in sweep.shape)}); every case is a valid scenario",
+        "",
+    ]
+    lines += [f"  {case.key:<12} {case.label}" for case in cases]
+    return "\n".join(lines)
+
+
 def _check(args: argparse.Namespace) -> int:
     if args.model is None:
         return _reference_check()
@@ -228,6 +256,9 @@ def _check(args: argparse.Namespace) -> int:
     data, _ = read_model_file(path, None)
     if data.get("kind") == "scenario":
         print(_scenario_report(fd.load_scenario(path)))
+        return 0
+    if data.get("kind") == "sweep":
+        print(_sweep_report(path))
         return 0
     model = fd.load_model(path)
     if isinstance(model, fd.io.VesselModel):
@@ -269,13 +300,15 @@ def build_parser() -> argparse.ArgumentParser:
 
     check = sub.add_parser(
         "check",
-        help="validate a dock, vessel, scenario or mesh file and print its summary and criteria "
+        help="validate a dock, vessel, scenario, sweep or mesh file and print its summary and "
+        "criteria "
         "(default: the reference dock with the reference vessel)",
     )
     check.add_argument(
         "model",
         nargs="?",
-        help="a dock, vessel or scenario TOML file, or a mesh file; default: FD150 with RV115",
+        help="a dock, vessel, scenario or sweep TOML file, or a mesh file; default: FD150 with "
+        "RV115",
     )
     check.add_argument(
         "--vessel", help="a vessel TOML file: the dock's working condition with it on the blocks"

@@ -127,6 +127,29 @@ def test_check_a_bad_scenario(tmp_path: Path) -> None:
     assert "Traceback" not in result.stderr
 
 
+def test_check_a_sweep() -> None:
+    result = _floatdock("check", str(ROOT / "data" / "sweeps" / "pump_failure.toml"))
+    assert result.returncode == 0, result.stderr
+    assert "sweep 'pump_failure'" in result.stdout
+    assert "13 cases" in result.stdout and "every case is a valid scenario" in result.stdout
+    assert "AP failed, FP helps" in result.stdout
+
+
+def test_check_a_sweep_with_a_bad_case(tmp_path: Path) -> None:
+    """Each case is written and loaded: a value only one case sets is caught, and named."""
+    bad = tmp_path / "bad_sweep.toml"
+    scenario = (SCENARIOS / "deballasting_auto_ideal.toml").as_posix()
+    bad.write_text(
+        f'kind = "sweep"\nname = "bad"\nscenario = "{scenario}"\n\n'
+        '[[parameter]]\npath = "control.sample_time"\nvalues = ["10 s", "-5 s"]\n'
+    )
+    result = _floatdock("check", str(bad))
+    assert result.returncode == 1
+    assert "bad_sweep.toml" in result.stderr and "case-0002" in result.stderr
+    assert "sample_time" in result.stderr and "-5 s" in result.stderr
+    assert "Traceback" not in result.stderr
+
+
 def test_check_a_good_mesh(tmp_path: Path) -> None:
     path = tmp_path / "box.ply"
     fd.Hull.box(4.0, 2.0, 1.0).to_file(path)

@@ -124,3 +124,20 @@ def test_scripted_controller_is_called_at_its_sample_time(decay_scenario: fd.Sce
     opening = ds["valve_opening"].sel(valve="P4C.valve")
     assert float(opening.sel(time=5.0, method="nearest")) == 0.0
     assert float(opening.isel(time=-1)) == pytest.approx(90.0)
+
+
+def test_heavy_modules_load_on_first_use() -> None:
+    """``import floatdock`` stays light; results, report, safety, studies, sweep load lazily."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, floatdock as fd\n"
+        "heavy = [m for m in ('matplotlib', 'pandas', 'floatdock.sweep') if m in sys.modules]\n"
+        "assert not heavy, heavy\n"
+        "assert callable(fd.sweep.run_sweep) and callable(fd.safety.with_safety_assessment)\n"
+        "assert callable(fd.results.write_results) and callable(fd.report.write_report)\n"
+        "assert fd.studies.__name__ == 'floatdock.studies'\n"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
