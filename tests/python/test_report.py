@@ -249,7 +249,11 @@ def test_gz_with_the_vessel_landed_is_the_runs_system(
     assert heel == pytest.approx(float(ds["dock_heel"].values[end]), abs=0.01)
     trim = float(np.interp(heel, curve.heel, curve.trim))
     assert trim == pytest.approx(float(ds["dock_trim"].values[end]), abs=1e-3)
-    slope = np.interp(heel, heels, np.gradient(curve.gz, np.radians(heels)))
+    # The slope at the equilibrium from ±0.01°: the tanks the controller leaves nearly empty
+    # (17 of them under 5 m³) hold water wedges whose free-surface moment changes within a
+    # fraction of a degree, so a ±0.25° difference is 3 % steeper than GM (±0.03°: 0.2 %).
+    near = GzModel(scenario).curve(ds, end, [heel - 0.01, heel + 0.01])
+    slope = (near.gz[1] - near.gz[0]) / math.radians(0.02)
     assert slope == pytest.approx(float(ds["gm_t_system"].values[end]), rel=0.01)
     draft = float(np.interp(heel, curve.heel, curve.draft))
     assert draft == pytest.approx(float(ds["dock_draft_mid"].values[end]), abs=0.01)

@@ -450,10 +450,18 @@ values = ["20 s", "40 s"]
     assert np.isnan(short.pump_running.sel(time=40.0).values).all()
     assert np.isfinite(long.dock_heel.values).all()
     assert list(ds.end_time.values) == [20.0, 40.0]
-    # the first 20 s are the same run (the same start, the same actions)
+    # the first 20 s are the same run (the same start, the same actions): bit for bit up to
+    # 10 s; at 20 s the short run's value is IDA's step at its stop time, the long run's the
+    # interpolant at a controller sample (docs/control.md: samples do not restart the integrator
+    # unless a command changes), equal within the integrator's relative tolerance (1e-6)
     np.testing.assert_array_equal(
-        short.dock_draft_mid.sel(time=[0.0, 10.0, 20.0]).values,
-        long.dock_draft_mid.sel(time=[0.0, 10.0, 20.0]).values,
+        short.dock_draft_mid.sel(time=[0.0, 10.0]).values,
+        long.dock_draft_mid.sel(time=[0.0, 10.0]).values,
+    )
+    np.testing.assert_allclose(
+        short.dock_draft_mid.sel(time=20.0).values,
+        long.dock_draft_mid.sel(time=20.0).values,
+        rtol=1e-6,
     )
 
 

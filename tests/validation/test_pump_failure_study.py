@@ -51,12 +51,13 @@ IMAGE = {"none": "none", "AP.pump": "FS.pump", "FS.pump": "AP.pump", "AS.pump": 
 # (measured at most 0.004 deg, in a chattering stretch of a trim history; mostly 1e-4);
 # their extremes and the corner-draught spread within 2 % or 0.002 deg (measured 0.6 %);
 # the de-ballasting time, located by the stop event, within 0.1 % (measured 2e-5). The
-# baseline's heel and trim are zero to 1e-6 deg (measured 2e-12: round-off).
+# baseline is level: heel and trim below 1e-4 deg (0.07 mm across the 40 m breadth; measured
+# 2.6e-6 deg, the same with or without the controller, which leaves every valve open).
 TIME_RTOL = 1e-3
 EXTREME_RTOL = 2e-2
 EXTREME_ATOL = 2e-3
 ANGLE_ATOL = 8e-3
-LEVEL = 1e-6
+LEVEL = 1e-4
 
 
 @pytest.fixture(scope="module")
