@@ -1,8 +1,8 @@
 """Throughput of ``floatdock sweep``: N local worker processes against one case after another.
 
-The sweep: FD150's automatic de-ballasting (data/scenarios/deballasting_auto_ideal.toml, 13.0 m to
-2.7 m) over ``--cases`` controller gains (default 12, log-spaced over 250 … 4000 deg/m), each a
-complete run (about 2.4 s on one free core).
+The sweep: FD150's automatic de-ballasting with worn pumps (data/scenarios/deballasting_auto.toml,
+13.0 m to 2.7 m) over ``--cases`` controller gains (default 24, log-spaced over 250 … 4000
+deg/m), each a complete run of a few seconds (the gain changes how often the valves move).
 It is run twice with :func:`floatdock.sweep.run_sweep`:
 - ``serial=True``: the cases one after another in this process (load, simulate, write each
   case's results; then combine) — what a script looping over ``floatdock.simulate`` does;
@@ -16,7 +16,7 @@ load above the core count means that the figures are low bounds). The two combin
 datasets are checked to be identical. Nothing is asserted on time (CHECKLIST.md: no timed
 assertions).
 
-Usage: python benchmarks/bench_sweep.py [--cases 12] [--workers 2]
+Usage: python benchmarks/bench_sweep.py [--cases 24] [--workers 2]
 """
 
 from __future__ import annotations
@@ -32,9 +32,7 @@ import xarray as xr
 
 from floatdock.sweep import run_sweep
 
-SCENARIO = (
-    Path(__file__).resolve().parents[1] / "data" / "scenarios" / "deballasting_auto_ideal.toml"
-)
+SCENARIO = Path(__file__).resolve().parents[1] / "data" / "scenarios" / "deballasting_auto.toml"
 TARGET_SPEED_UP = 1.8
 
 
@@ -52,7 +50,7 @@ def sweep_file(directory: Path, cases: int) -> Path:
 def main() -> None:
     """Run the sweep serially and on the workers; print the figures."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--cases", type=int, default=12)
+    parser.add_argument("--cases", type=int, default=24)
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as folder:
