@@ -2,6 +2,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstring>
+
 #include "bindings.hpp"
 #include "floatdock/core/environment.hpp"
 #include "floatdock/core/errors.hpp"
@@ -11,19 +13,48 @@ namespace py = pybind11;
 
 namespace floatdock::bindings {
 
+namespace {
+
+// The Python classes of InputError and MeshError (module-lifetime references).
+PyObject* input_error_type = nullptr;
+PyObject* mesh_error_type = nullptr;
+
+// Sets a Python exception from an engine message. A message may quote bytes of a user's file
+// that are not UTF-8 (a binary mesh header): they become \xNN escapes instead of a
+// UnicodeDecodeError that would hide the message.
+void set_error(PyObject* type, const char* what) {
+  PyObject* message = PyUnicode_DecodeUTF8(what, static_cast<Py_ssize_t>(std::strlen(what)),
+                                           "backslashreplace");
+  if (message == nullptr) {  // out of memory: keep pybind11's behaviour
+    PyErr_SetString(type, what);
+    return;
+  }
+  PyErr_SetObject(type, message);
+  Py_DECREF(message);
+}
+
+}  // namespace
+
 void bind_core(py::module_& m) {
   // Exceptions: InputError → floatdock.InputError(ValueError), MeshError → its subclass,
-  // FileNotFound → FileNotFoundError. Translators registered later are tried first.
+  // FileNotFound → FileNotFoundError; each message decoded with \xNN for non-UTF-8 bytes.
+  // Translators registered later are tried first.
   auto& input_error = py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   input_error.doc() = "Bad input: the message names the field, the value and what was expected.";
   auto& mesh_error = py::register_exception<MeshError>(m, "MeshError", input_error.ptr());
   mesh_error.doc() = "A mesh that is not closed, manifold, outward-oriented and free of "
                      "self-intersections, or a mesh file that cannot be parsed.";
+  input_error_type = input_error.ptr();
+  mesh_error_type = mesh_error.ptr();
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const FileNotFound& e) {
-      PyErr_SetString(PyExc_FileNotFoundError, e.what());
+      set_error(PyExc_FileNotFoundError, e.what());
+    } catch (const MeshError& e) {
+      set_error(mesh_error_type, e.what());
+    } catch (const InputError& e) {
+      set_error(input_error_type, e.what());
     }
   });
 

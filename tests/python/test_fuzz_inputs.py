@@ -104,8 +104,6 @@ def worker() -> Iterator[Worker]:
         lines.append(
             f"  {what:<10} tried {COUNTS[what + ':tried']:5d}  worked {COUNTS[what + ':ok']:5d}"
             f"  clear errors {COUNTS[what + ':error']:5d}  crashes {COUNTS[what + ':crash']}"
-            + (f"  (undecodable messages {COUNTS[what + ':undecodable']})"
-               if COUNTS[what + ":undecodable"] else "")
         )
     print("\n" + "\n".join(lines))
     report = os.environ.get("FLOATDOCK_FUZZ_REPORT")
@@ -123,14 +121,6 @@ def check(worker: Worker, what: str, case: dict[str, Any]) -> None:
         pytest.fail(f"{what}: the worker {outcome}ed on {json.dumps(case)[:3000]}: {answer}")
     if outcome == "ok":
         COUNTS[f"{what}:ok"] += 1
-        return
-    if what == "mesh" and answer["type"] == "UnicodeDecodeError":
-        # Known: a MeshError whose message quotes bytes that are not UTF-8 reaches Python as a
-        # UnicodeDecodeError (still a ValueError) without the file's name, because pybind11's
-        # register_exception decodes e.what() strictly (cpp/bindings/bind_core.cpp; the model
-        # loaders turn it into a ModelError naming the file). Counted apart, not a crash.
-        COUNTS[f"{what}:error"] += 1
-        COUNTS[f"{what}:undecodable"] += 1
         return
     assert answer["clear"], (
         f"{what}: not a clear error: {answer['type']}: {answer['message']}\n"

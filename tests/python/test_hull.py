@@ -182,6 +182,17 @@ def test_missing_file_and_bad_extension(tmp_path: Path) -> None:
         fd.Hull.box(1, 1, 1).to_file(tmp_path / "hull.xyz")
 
 
+def test_a_message_quoting_bytes_that_are_not_utf8(tmp_path: Path) -> None:
+    """The engine quotes the offending token; bytes that are not UTF-8 come out escaped.
+
+    A MeshError that names the file, not a UnicodeDecodeError that hides it.
+    """
+    path = tmp_path / "panel.gdf"
+    path.write_bytes(b"header\n1 9.81\n0 0\n1\n0 0 \xff\xfe 0\n")
+    with pytest.raises(fd.MeshError, match=r"panel\.gdf.*'\\xff\\xfe' is not a number"):
+        fd.Hull.from_file(path)
+
+
 def test_unwritable_path(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match="cannot"):
         fd.Hull.box(1, 1, 1).to_file(tmp_path / "no" / "such" / "dir" / "hull.obj")

@@ -261,8 +261,7 @@ def hull_from_record(record: Record, directory: Path) -> HullSpec:
     if record["type"] == "mesh":
         try:
             mesh = Hull.from_file(path)
-        except (InputError, OSError, UnicodeDecodeError) as error:
-            # UnicodeDecodeError: the engine's MeshError quoting bytes that are not UTF-8
+        except (InputError, OSError) as error:
             raise record.error("file", f"{error}; expected a valid closed mesh") from None
         low, high = (tuple(float(v) for v in corner) for corner in mesh.bounds)
         hull: HullSpec = MeshHull(path, (low, high))  # type: ignore[arg-type]
