@@ -839,7 +839,10 @@ Eigen::VectorXd CoupledSystem::absolute_tolerances(double scale) const {
     atol.segment<3>(o + 10).setConstant(1e-7);  // angular velocity, rad/s
   }
   atol.segment(layout_.tanks, layout_.tank_count).setConstant(1e-3);  // m³
-  atol.segment(layout_.valves, layout_.valve_count).setConstant(1e-5);  // rad
+  // Valve openings to 1e-3 rad (0.06°), far inside the controllers' 1° command dead band: at
+  // 1e-5 rad IDA resolved each actuator's 0.3 s approach to its command to 6e-4°, 2.4× the
+  // steps of a controlled docking for 5e-5° of heel (docs/simulation.md).
+  atol.segment(layout_.valves, layout_.valve_count).setConstant(1e-3);  // rad
   atol[layout_.sea] = 1e-3;  // m³
   return atol * scale;
 }
