@@ -72,6 +72,24 @@ std::vector<std::string> names_of(const hydraulics::PipeNetwork& net, const std:
   return out;
 }
 
+// Index of a rail crane given by name or index.
+int crane_index(const CoupledModel& model, const py::object& which) {
+  const int n = static_cast<int>(model.cranes.size());
+  if (py::isinstance<py::int_>(which)) {
+    const int i = which.cast<int>();
+    if (i < 0 || i >= n) {
+      throw InputError("crane index " + std::to_string(i) + ": expected in [0, " +
+                       std::to_string(n) + ")");
+    }
+    return i;
+  }
+  const std::string name = py::str(which);
+  for (int i = 0; i < n; ++i) {
+    if (model.cranes[static_cast<std::size_t>(i)].name == name) return i;
+  }
+  throw InputError("crane '" + name + "': no such rail crane on the dock");
+}
+
 StopQuantity quantity_of(const std::string& name) {
   if (name == "draft_mid") return StopQuantity::kDraftMid;
   if (name == "draft_aft") return StopQuantity::kDraftAft;
@@ -105,6 +123,8 @@ py::dict outputs_dict(const CoupledOutputs& o) {
   d["pump_speed"] = o.pump_speed;
   d["link_flow"] = o.link_flow;
   d["line_tension"] = o.line_tension;
+  d["crane_position"] = o.crane_position;
+  d["crane_velocity"] = o.crane_velocity;
   d["gm_t"] = o.gm_t;
   d["gm_l"] = o.gm_l;
   d["free_surface_t"] = o.free_surface_t;
@@ -180,6 +200,9 @@ py::dict record_dict(const Simulation& sim) {
   matrix("link_flow", [](const CoupledOutputs& o) { return o.link_flow; },
          model.network.link_count());
   matrix("line_tension", [](const CoupledOutputs& o) { return o.line_tension; }, nl);
+  const Eigen::Index nc = static_cast<Eigen::Index>(model.cranes.size());
+  matrix("crane_position", [](const CoupledOutputs& o) { return o.crane_position; }, nc);
+  matrix("crane_velocity", [](const CoupledOutputs& o) { return o.crane_velocity; }, nc);
   scalar("gm_t", [](const CoupledOutputs& o) { return o.gm_t; });
   scalar("gm_l", [](const CoupledOutputs& o) { return o.gm_l; });
   scalar("free_surface_t", [](const CoupledOutputs& o) { return o.free_surface_t; });
@@ -318,6 +341,46 @@ void bind_simulation(py::module_& m) {
       .def_readwrite("body", &simulation::VesselModel::body)
       .def_readwrite("bottom", &simulation::VesselModel::bottom);
 
+  py::class_<simulation::RailCrane>(
+      m, "RailCrane",
+      "A crane on a rail along the dock's body x axis (simulation/coupled_model.hpp): its mass "
+      "is not in the dock's lightship; its position and speed along the rail are DAE states.")
+      .def(py::init([](const std::string& name, double mass, const Eigen::Vector3d& position,
+                       double x_min, double x_max, double rolling_resistance,
+                       double travel_speed, double acceleration, double buffer_period,
+                       double buffer_damping_ratio) {
+             simulation::RailCrane c;
+             c.name = name;
+             c.mass = mass;
+             c.p_DC_D = position;
+             c.x_min = x_min;
+             c.x_max = x_max;
+             c.rolling_resistance = rolling_resistance;
+             c.travel_speed = travel_speed;
+             c.acceleration = acceleration;
+             c.buffer_period = buffer_period;
+             c.buffer_damping_ratio = buffer_damping_ratio;
+             return c;
+           }),
+           py::arg("name"), py::kw_only(), py::arg("mass"), py::arg("position"),
+           py::arg("x_min"), py::arg("x_max"), py::arg("rolling_resistance") = 0.003,
+           py::arg("travel_speed") = 0.5, py::arg("acceleration") = 0.1,
+           py::arg("buffer_period") = 2.0, py::arg("buffer_damping_ratio") = 0.5,
+           "Name; mass (kg); body position of its centre of gravity at the start (m); rail ends "
+           "x_min, x_max (m, its centre of gravity at the buffers); rolling resistance "
+           "coefficient; travel speed (m/s) and acceleration (m/s²) of the drive and brakes; "
+           "end buffers' natural period (s) and damping ratio.")
+      .def_readonly("name", &simulation::RailCrane::name)
+      .def_readonly("mass", &simulation::RailCrane::mass, "kg")
+      .def_readonly("position", &simulation::RailCrane::p_DC_D, "start position, body (m)")
+      .def_readonly("x_min", &simulation::RailCrane::x_min, "m")
+      .def_readonly("x_max", &simulation::RailCrane::x_max, "m")
+      .def_readonly("rolling_resistance", &simulation::RailCrane::rolling_resistance)
+      .def_readonly("travel_speed", &simulation::RailCrane::travel_speed, "m/s")
+      .def_readonly("acceleration", &simulation::RailCrane::acceleration, "m/s²")
+      .def_readonly("buffer_period", &simulation::RailCrane::buffer_period, "s")
+      .def_readonly("buffer_damping_ratio", &simulation::RailCrane::buffer_damping_ratio);
+
   py::class_<CoupledModel>(m, "CoupledModel",
                            "The dock of a coupled simulation (simulation/coupled_model.hpp): "
                            "lightship, hull sections, decks, tanks, network with its boundary "
@@ -356,6 +419,8 @@ void bind_simulation(py::module_& m) {
           "mooring", [](const CoupledModel&) { return py::none(); },
           [](CoupledModel& c, const PyMooringLineSet& lines) { c.mooring = lines.model; },
           "Set the dock's MooringLineSet (write-only).")
+      .def_readwrite("cranes", &CoupledModel::cranes,
+                     "Rail cranes (RailCrane); their masses are not in dock.mass.")
       .def_readwrite("girder", &CoupledModel::girder,
                      "The dock girder (GirderModel) or None (no bending analysis).")
       .def_readwrite("tank_cutoff_fraction", &CoupledModel::tank_cutoff_fraction)
@@ -381,20 +446,26 @@ void bind_simulation(py::module_& m) {
             const auto& c = s.commands;
             std::vector<bool> gives(s.tank_gives.begin(), s.tank_gives.end());
             std::vector<bool> takes(s.tank_takes.begin(), s.tank_takes.end());
+            std::vector<int> modes;
+            for (auto mode : s.cranes.mode) modes.push_back(static_cast<int>(mode));
             return py::make_tuple(
-                3, s.time, s.y, s.yp, s.network, gives, takes, static_cast<int>(s.status),
+                4, s.time, s.y, s.yp, s.network, gives, takes, static_cast<int>(s.status),
                 s.next_output,
                 py::make_tuple(c.boundary_head, c.outflow_factor, c.inflow_factor,
                                c.valve_opening, c.pump_speed, c.orifice_area, c.pump_failed,
                                c.valve_stuck, c.valve_stuck_opening, c.power_loss),
-                s.girder, s.next_sample, s.sample_pending);
+                s.girder, s.next_sample, s.sample_pending,
+                py::make_tuple(modes, s.cranes.target));
           },
           [](const py::tuple& t) {
-            // Version 3 adds the controller's next sample time and pending flag to version 2.
+            // Version 3 adds the controller's next sample time and pending flag to version 2,
+            // version 4 the rail cranes' commands.
             const bool v2 = t.size() == 11 && t[0].cast<int>() == 2;
             const bool v3 = t.size() == 13 && t[0].cast<int>() == 3;
-            if (!v2 && !v3) {
-              throw InputError("SavedState: not a pickled floatdock SavedState (version 2 or 3)");
+            const bool v4 = t.size() == 14 && t[0].cast<int>() == 4;
+            if (!v2 && !v3 && !v4) {
+              throw InputError(
+                  "SavedState: not a pickled floatdock SavedState (version 2, 3 or 4)");
             }
             SavedState s;
             s.time = t[1].cast<double>();
@@ -418,9 +489,16 @@ void bind_simulation(py::module_& m) {
             in.valve_stuck_opening = c[8].cast<Eigen::VectorXd>();
             in.power_loss = c[9].cast<bool>();
             s.girder = t[10].cast<Eigen::VectorXd>();
-            if (v3) {
+            if (v3 || v4) {
               s.next_sample = t[11].cast<double>();
               s.sample_pending = t[12].cast<bool>();
+            }
+            if (v4) {
+              const py::tuple cranes = t[13].cast<py::tuple>();
+              for (int mode : cranes[0].cast<std::vector<int>>()) {
+                s.cranes.mode.push_back(static_cast<simulation::CraneMode>(mode));
+              }
+              s.cranes.target = cranes[1].cast<Eigen::VectorXd>();
             }
             return s;
           }));
@@ -513,7 +591,34 @@ void bind_simulation(py::module_& m) {
                               radians_from_degrees(opening));
           },
           py::arg("valve"), py::arg("stuck"), py::arg("opening"), "Stuck at opening (deg).")
-      .def("set_power_loss", &Simulation::set_power_loss, py::arg("lost") = true)
+      .def("set_power_loss", &Simulation::set_power_loss, py::arg("lost") = true,
+           "Every pump stops; driven rail cranes stop on their (fail-safe) brakes.")
+      .def(
+          "set_crane_target",
+          [](Simulation& s, const py::object& crane, double target) {
+            s.set_crane_target(crane_index(s.system().model(), crane), target);
+          },
+          py::arg("crane"), py::arg("target"),
+          "Drive a rail crane (name or index) to body x `target` (m, clamped to its rail); it "
+          "holds there on its brakes. InputError while the power is lost.")
+      .def(
+          "set_crane_brake",
+          [](Simulation& s, const py::object& crane, bool released) {
+            s.set_crane_brake(crane_index(s.system().model(), crane), released);
+          },
+          py::arg("crane"), py::arg("released"),
+          "Release (True: the crane rolls free under gravity) or apply (False: it stops and "
+          "holds) the brakes of a rail crane (name or index).")
+      .def_property_readonly(
+          "crane_modes",
+          [](const Simulation& s) {
+            std::vector<std::string> out;
+            for (auto mode : s.system().crane_commands().mode) {
+              out.push_back(simulation::to_string(mode));
+            }
+            return out;
+          },
+          "Per rail crane: 'braked', 'driven' or 'free'.")
       .def(
           "set_orifice_area",
           [](Simulation& s, const py::object& orifice, double area) {
@@ -601,6 +706,7 @@ void bind_simulation(py::module_& m) {
             d["tanks"] = l.tanks;
             d["valves"] = l.valves;
             d["sea"] = l.sea;
+            d["cranes"] = l.cranes;
             d["size"] = l.size;
             return d;
           },
@@ -704,6 +810,14 @@ void bind_simulation(py::module_& m) {
           "girder_factorizations",
           [](const Simulation& s) { return s.system().girder_factorizations(); },
           "Numeric factorisations of the girder stiffness so far (CHOLMOD).")
+      .def_property_readonly("crane_names",
+                             [](const Simulation& s) {
+                               std::vector<std::string> out;
+                               for (const auto& c : s.system().model().cranes) {
+                                 out.push_back(c.name);
+                               }
+                               return out;
+                             })
       .def_property_readonly("has_vessel",
                              [](const Simulation& s) { return s.system().model().vessel.has_value(); })
       .def_property_readonly("line_names", [](const Simulation& s) {

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['BeamModel', 'BeamResult', 'BeamSolver', 'BlockLaw', 'BodyMotion', 'BoundaryBinding', 'BoundaryKind', 'CatenarySolution', 'Controller', 'ControllerCommands', 'ControllerSensors', 'CoupledModel', 'CriterionResult', 'DockDecks', 'DockRuleLimits', 'DockVesselLinks', 'DockingBlocks', 'Environment', 'EquilibriumResult', 'FloatingBodyModel', 'FrictionLaw', 'GirderCoupling', 'GirderModel', 'HeightMap', 'Hull', 'HullSections', 'HydrodynamicTable', 'HydrostaticProperties', 'InputError', 'LinkKind', 'LinkSpec', 'MeshError', 'ModifiedPController', 'MooringLineSet', 'MooringLoad', 'NetworkInputs', 'NetworkOptions', 'NetworkSpec', 'NodeKind', 'NodeSpec', 'NormalForce', 'PIController', 'PipeNetwork', 'Plate', 'RigidBodyProperties', 'SavedState', 'ScheduleController', 'ScheduleStep', 'SectionProperties', 'Simulation', 'SpringForce', 'SteadyOptions', 'SteadyReport', 'SteadySolution', 'SteadySolver', 'SteadyStatus', 'Tank', 'TankSet', 'TankState', 'TrajectoryController', 'VesselModel', 'boundary_inflows', 'box_added_mass_estimate', 'box_hydrodynamic_table', 'build_pipe_network', 'catenary', 'check_dock_criteria', 'coriolis_centripetal_force', 'coriolis_centripetal_matrix', 'cross_curves', 'damping_from_critical_fraction', 'darcy_friction_factor', 'dock_freeboards', 'equilibrium', 'gravity_wrench_vector', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hunt_crossley_damping_from_restitution', 'hydrostatics', 'immersion_errors', 'initial_state', 'limit_commands', 'network_boundary_jacobian', 'network_jacobian', 'network_residual', 'newton_euler_residual', 'node_heads', 'normal_force', 'pump_heads', 'rectangle_rotation_coefficient', 'rectangle_translation_coefficient', 'regularised_coulomb_friction', 'restitution_from_hunt_crossley_damping', 'rigid_body_mass_matrix', 'rotation_from_heel_trim_yaw', 'section_properties_from_plates', 'solve_steady', 'sounding_table', 'spring_force', 'tank_states']
+__all__: list[str] = ['BeamModel', 'BeamResult', 'BeamSolver', 'BlockLaw', 'BodyMotion', 'BoundaryBinding', 'BoundaryKind', 'CatenarySolution', 'Controller', 'ControllerCommands', 'ControllerSensors', 'CoupledModel', 'CriterionResult', 'DockDecks', 'DockRuleLimits', 'DockVesselLinks', 'DockingBlocks', 'Environment', 'EquilibriumResult', 'FloatingBodyModel', 'FrictionLaw', 'GirderCoupling', 'GirderModel', 'HeightMap', 'Hull', 'HullSections', 'HydrodynamicTable', 'HydrostaticProperties', 'InputError', 'LinkKind', 'LinkSpec', 'MeshError', 'ModifiedPController', 'MooringLineSet', 'MooringLoad', 'NetworkInputs', 'NetworkOptions', 'NetworkSpec', 'NodeKind', 'NodeSpec', 'NormalForce', 'PIController', 'PipeNetwork', 'Plate', 'RailCrane', 'RigidBodyProperties', 'SavedState', 'ScheduleController', 'ScheduleStep', 'SectionProperties', 'Simulation', 'SpringForce', 'SteadyOptions', 'SteadyReport', 'SteadySolution', 'SteadySolver', 'SteadyStatus', 'Tank', 'TankSet', 'TankState', 'TrajectoryController', 'VesselModel', 'boundary_inflows', 'box_added_mass_estimate', 'box_hydrodynamic_table', 'build_pipe_network', 'catenary', 'check_dock_criteria', 'coriolis_centripetal_force', 'coriolis_centripetal_matrix', 'cross_curves', 'damping_from_critical_fraction', 'darcy_friction_factor', 'dock_freeboards', 'equilibrium', 'gravity_wrench_vector', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hunt_crossley_damping_from_restitution', 'hydrostatics', 'immersion_errors', 'initial_state', 'limit_commands', 'network_boundary_jacobian', 'network_jacobian', 'network_residual', 'newton_euler_residual', 'node_heads', 'normal_force', 'pump_heads', 'rectangle_rotation_coefficient', 'rectangle_translation_coefficient', 'regularised_coulomb_friction', 'restitution_from_hunt_crossley_damping', 'rigid_body_mass_matrix', 'rotation_from_heel_trim_yaw', 'section_properties_from_plates', 'solve_steady', 'sounding_table', 'spring_force', 'tank_states']
 class InputError(ValueError):
     """
     Bad input: the message names the field, the value and what was expected.
@@ -2020,6 +2020,58 @@ class VesselModel:
     bottom: HeightMap | None
     def __init__(self) -> None:
         ...
+class RailCrane:
+    """
+    A crane on a rail along the dock's body x axis (simulation/coupled_model.hpp): its mass is not in the dock's lightship; its position and speed along the rail are DAE states.
+    """
+    def __init__(self, name: str, *, mass: typing.SupportsFloat | typing.SupportsIndex, position: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], x_min: typing.SupportsFloat | typing.SupportsIndex, x_max: typing.SupportsFloat | typing.SupportsIndex, rolling_resistance: typing.SupportsFloat | typing.SupportsIndex = 0.003, travel_speed: typing.SupportsFloat | typing.SupportsIndex = 0.5, acceleration: typing.SupportsFloat | typing.SupportsIndex = 0.1, buffer_period: typing.SupportsFloat | typing.SupportsIndex = 2.0, buffer_damping_ratio: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
+        """
+        Name; mass (kg); body position of its centre of gravity at the start (m); rail ends x_min, x_max (m, its centre of gravity at the buffers); rolling resistance coefficient; travel speed (m/s) and acceleration (m/s²) of the drive and brakes; end buffers' natural period (s) and damping ratio.
+        """
+    @property
+    def acceleration(self) -> float:
+        """
+        m/s²
+        """
+    @property
+    def buffer_damping_ratio(self) -> float:
+        ...
+    @property
+    def buffer_period(self) -> float:
+        """
+        s
+        """
+    @property
+    def mass(self) -> float:
+        """
+        kg
+        """
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        start position, body (m)
+        """
+    @property
+    def rolling_resistance(self) -> float:
+        ...
+    @property
+    def travel_speed(self) -> float:
+        """
+        m/s
+        """
+    @property
+    def x_max(self) -> float:
+        """
+        m
+        """
+    @property
+    def x_min(self) -> float:
+        """
+        m
+        """
 class CoupledModel:
     """
     The dock of a coupled simulation (simulation/coupled_model.hpp): lightship, hull sections, decks, tanks, network with its boundary bindings and valve rates, mooring lines, hydrodynamic table and damping ratios. Fill the fields, then give it to Simulation.
@@ -2050,6 +2102,14 @@ class CoupledModel:
         ...
     @boundaries.setter
     def boundaries(self, arg0: collections.abc.Sequence[BoundaryBinding]) -> None:
+        ...
+    @property
+    def cranes(self) -> list[RailCrane]:
+        """
+        Rail cranes (RailCrane); their masses are not in dock.mass.
+        """
+    @cranes.setter
+    def cranes(self, arg0: collections.abc.Sequence[RailCrane]) -> None:
         ...
     @property
     def girder(self) -> GirderModel | None:
@@ -2107,7 +2167,7 @@ class SavedState:
     """
     A complete state of a Simulation (time, DAE state and derivative, commands and malfunctions, the network's solution, the tanks' gates): restore() continues from it. Picklable, so a digital twin can keep it on disk.
     """
-    def __getstate__(self) -> tuple[int, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[bool], list[bool], int, float, tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[bool], list[bool], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], bool], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], float, bool]:
+    def __getstate__(self) -> tuple[int, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[bool], list[bool], int, float, tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[bool], list[bool], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], bool], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], float, bool, tuple[list[int], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]]:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
@@ -2189,12 +2249,22 @@ class Simulation:
         """
         Run a built-in controller inside run_until at its sample times (None: remove).
         """
+    def set_crane_brake(self, crane: typing.Any, released: bool) -> None:
+        """
+        Release (True: the crane rolls free under gravity) or apply (False: it stops and holds) the brakes of a rail crane (name or index).
+        """
+    def set_crane_target(self, crane: typing.Any, target: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Drive a rail crane (name or index) to body x `target` (m, clamped to its rail); it holds there on its brakes. InputError while the power is lost.
+        """
     def set_orifice_area(self, orifice: typing.Any, area: typing.SupportsFloat | typing.SupportsIndex) -> None:
         """
         Current area of a hole (m²).
         """
     def set_power_loss(self, lost: bool = True) -> None:
-        ...
+        """
+        Every pump stops; driven rail cranes stop on their (fail-safe) brakes.
+        """
     def set_pump_failed(self, pump: typing.Any, failed: bool = True) -> None:
         ...
     def set_pump_speed(self, pump: typing.Any, speed: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2242,6 +2312,14 @@ class Simulation:
         """
         Samples the built-in controller has taken since start().
         """
+    @property
+    def crane_modes(self) -> list[str]:
+        """
+        Per rail crane: 'braked', 'driven' or 'free'.
+        """
+    @property
+    def crane_names(self) -> list[str]:
+        ...
     @property
     def fender_names(self) -> list[str]:
         ...

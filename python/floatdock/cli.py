@@ -161,7 +161,12 @@ def _reference_check() -> int:
 
 
 #: Units of an action's value in the scenario report, by ``set``.
-_ACTION_UNITS = {"valve_opening": " deg", "valve_stuck": " deg", "hole_area": " m²"}
+_ACTION_UNITS = {
+    "valve_opening": " deg",
+    "valve_stuck": " deg",
+    "hole_area": " m²",
+    "crane_target": " m",
+}
 
 
 def _scenario_report(scenario: fd.Scenario) -> str:

@@ -6,7 +6,8 @@ The dataset is the one of API.md, "Results dataset".
 ``floatdock.simulate`` returns and ``floatdock run`` writes to ``results.nc``:
 
 - coordinates ``time`` (s) and the names ``tank``, ``valve``, ``pump``, ``line``, ``link``,
-  plus ``xyz`` (x, y, z) and ``dof`` (surge … yaw) for the vector variables;
+  ``crane`` (the dock's rail cranes, possibly none), plus ``xyz`` (x, y, z) and ``dof``
+  (surge … yaw) for the vector variables;
 - one variable per output of the engine, each with ``units`` and ``long_name``;
 - attributes: ``status``, ``message``, ``floatdock_version``, ``scenario`` (the scenario
   file's text), ``scenario_name``, ``created``, ``conventions``, ``phases``, ``events`` and
@@ -66,9 +67,12 @@ _SCALARS: dict[str, tuple[str, str]] = {
     "gm_l": ("m", "longitudinal metacentric height GM_L, free-surface corrected"),
     "free_surface_t": ("m", "transverse free-surface correction GG_fs"),
     "free_surface_l": ("m", "longitudinal free-surface correction GG_fs"),
-    "kg": ("m", "KG: body-frame z of the centre of gravity (lightship and tank water)"),
+    "kg": (
+        "m",
+        "KG: body-frame z of the centre of gravity (lightship, rail cranes and tank water)",
+    ),
     "displacement": ("kg", "displacement: water density times the immersed volume"),
-    "total_mass": ("kg", "total mass: lightship plus tank water"),
+    "total_mass": ("kg", "total mass: lightship (with its rail cranes) plus tank water"),
     "freeboard_pontoon_cl": ("m", "freeboard of the pontoon deck at the centreline"),
     "freeboard_pontoon_wing": ("m", "freeboard of the pontoon deck at the wing walls"),
     "freeboard_top_deck": ("m", "least freeboard of the top deck"),
@@ -94,6 +98,12 @@ _VECTORS: dict[str, tuple[str, str, str]] = {
     "pump_speed": ("pump", "1", "effective relative pump speed (0 stopped, 1 rated)"),
     "link_flow": ("link", "m3/s", "flow through the pipe-network link"),
     "line_tension": ("line", "N", "mooring line tension at the fairlead"),
+    "crane_position": (
+        "crane",
+        "m",
+        "body-frame x of the rail crane's centre of gravity along its rail",
+    ),
+    "crane_velocity": ("crane", "m/s", "speed of the rail crane along its rail, + forward"),
 }
 
 #: The vessel's per-time variables of one dimension: name -> (units, long_name).
@@ -182,6 +192,7 @@ _NAMES: dict[str, tuple[str, str]] = {
     "pump": ("pump_names", "pump"),
     "line": ("line_names", "mooring line"),
     "link": ("link_names", "pipe-network link"),
+    "crane": ("crane_names", "rail crane"),
 }
 
 #: The variables of the dataset, in order (API.md names).
@@ -205,6 +216,8 @@ VARIABLES = (
     "pump_speed",
     "link_flow",
     "line_tension",
+    "crane_position",
+    "crane_velocity",
     "gm_t",
     "gm_l",
     "free_surface_t",
@@ -305,9 +318,10 @@ def results_dataset(
     Returns
     -------
     xarray.Dataset
-        Coordinates ``time`` (s), ``tank``, ``valve``, ``pump``, ``line``, ``link``, ``xyz`` and
-        ``dof``; the variables of :data:`VARIABLES`, each with ``units`` and ``long_name``;
-        the attributes of the module docstring. All output up to the end of the run.
+        Coordinates ``time`` (s), ``tank``, ``valve``, ``pump``, ``line``, ``link``, ``crane``,
+        ``xyz`` and ``dof``; the variables of :data:`VARIABLES`, each with ``units`` and
+        ``long_name``; the attributes of the module docstring. All output up to the end of the
+        run.
     """
     from floatdock import __version__
 

@@ -69,8 +69,14 @@ class DockAssembly:
     vessel_pose: tuple[tuple[float, float, float], float, float] | None = None
 
 
-def lightship_properties(dock: DockModel) -> _core.RigidBodyProperties:
-    """Mass, CoG and inertia of the lightship (distributed mass + point masses)."""
+def lightship_properties(
+    dock: DockModel, *, rail_cranes: bool = True
+) -> _core.RigidBodyProperties:
+    """Mass, CoG and inertia of the lightship (distributed mass + point masses).
+
+    ``rail_cranes=False`` leaves out the point masses on a rail (the engine's cranes, which
+    are states of the run, not part of the rigid lightship).
+    """
     (x0, y0, _), (x1, y1, _) = dock.hull_spec.bounds
     ls = dock.lightship
     span = ls.x_end - ls.x_start if ls.x_end > ls.x_start else x1 - x0
@@ -79,7 +85,9 @@ def lightship_properties(dock: DockModel) -> _core.RigidBodyProperties:
     )
     parts = [(ls.mass, np.array([ls.lcg, ls.tcg, ls.vcg]), ls.mass * np.diag(k**2))]
     parts += [
-        (p.mass, np.array(p.position, dtype=float), np.zeros((3, 3))) for p in ls.point_masses
+        (p.mass, np.array(p.position, dtype=float), np.zeros((3, 3)))
+        for p in ls.point_masses
+        if rail_cranes or p.rail is None
     ]
     mass = sum(m for m, _, _ in parts)
     cog = sum(m * c for m, c, _ in parts) / mass
@@ -88,6 +96,24 @@ def lightship_properties(dock: DockModel) -> _core.RigidBodyProperties:
         r = c - cog
         inertia += i + m * (r @ r * np.eye(3) - np.outer(r, r))
     return _core.RigidBodyProperties(mass=mass, p_BoBcm_B=cog, I_Bcm_B=inertia)
+
+
+def rail_cranes(dock: DockModel) -> list[_core.RailCrane]:
+    """The engine's rail cranes: the dock's point masses with a ``rail``, in file order."""
+    return [
+        _core.RailCrane(
+            p.name,
+            mass=p.mass,
+            position=np.array(p.position, dtype=float),
+            x_min=p.rail.x_min,
+            x_max=p.rail.x_max,
+            rolling_resistance=p.rail.rolling_resistance,
+            travel_speed=p.rail.travel_speed,
+            acceleration=p.rail.acceleration,
+        )
+        for p in dock.lightship.point_masses
+        if p.rail is not None
+    ]
 
 
 def dock_decks(dock: DockModel) -> _core.DockDecks:
@@ -162,7 +188,9 @@ def assemble_dock(
     model.motion = _core.BodyMotion.free if motion == "free" else _core.BodyMotion.fixed
     lightship = lightship_properties(dock)
     body = _core.FloatingBodyModel()
-    body.mass = lightship
+    # The cranes on rails are states of the run: the rigid lightship leaves them out.
+    body.mass = lightship_properties(dock, rail_cranes=False)
+    model.cranes = rail_cranes(dock)
     body.sections = sections
     model.decks = dock_decks(dock)
     model.tanks = tanks
@@ -208,7 +236,8 @@ def girder_model(dock: DockModel, sections: _core.HullSections, coupling: str) -
     """The engine's girder of a dock: its plate section and the lightship along its slabs.
 
     The distributed lightship (``[lightship] mass`` over ``x_start … x_end``, uniform) is
-    spread over the slabs it covers (kg/m per slab); the point masses (cranes) stay points.
+    spread over the slabs it covers (kg/m per slab); the point masses (cranes) stay points
+    (those on a rail are loaded by the engine at their current x, not here).
     """
     if coupling not in ("one_way", "two_way"):
         raise ValueError(f"girder: {coupling!r}; expected 'none', 'one_way' or 'two_way'")
@@ -217,12 +246,13 @@ def girder_model(dock: DockModel, sections: _core.HullSections, coupling: str) -
     density = ls.mass / (ls.x_end - ls.x_start)
     overlap = np.clip(np.minimum(x[1:], ls.x_end) - np.maximum(x[:-1], ls.x_start), 0.0, None)
     per_length = density * overlap / np.diff(x)
+    fixed = [p for p in ls.point_masses if p.rail is None]
     return _core.GirderModel(
         coupling=getattr(_core.GirderCoupling, coupling),
         sections=[girder_section_properties(dock.girder)],
         lightship_mass_per_length=per_length,
-        point_mass_x=np.array([p.position[0] for p in ls.point_masses], dtype=float),
-        point_mass=np.array([p.mass for p in ls.point_masses], dtype=float),
+        point_mass_x=np.array([p.position[0] for p in fixed], dtype=float),
+        point_mass=np.array([p.mass for p in fixed], dtype=float),
     )
 
 
@@ -523,6 +553,12 @@ def _apply_action(sim: _core.Simulation, action: Any) -> None:
     elif kind == "hole_area":
         for name in action.targets:
             sim.set_orifice_area(name, action.value)
+    elif kind == "crane_target":
+        for name in action.targets:
+            sim.set_crane_target(name, action.value)
+    elif kind == "crane_brake":
+        for name in action.targets:
+            sim.set_crane_brake(name, bool(action.value))
     else:  # pragma: no cover - the loader validates `set`
         raise ValueError(f"action: unknown set {kind!r}")
 

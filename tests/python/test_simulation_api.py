@@ -23,7 +23,7 @@ def decay_scenario() -> fd.Scenario:
 
 
 def test_names_and_layout_follow_the_model(decay_scenario: fd.Scenario) -> None:
-    """FD150 has 32 tanks, 32 tank + 4 flooding + 4 cross-over valves, 4 pumps.
+    """FD150 has 32 tanks, 32 tank + 4 flooding + 4 cross-over valves, 4 pumps, 2 rail cranes.
 
     (REFERENCE_DOCK.md.)
     """
@@ -32,7 +32,8 @@ def test_names_and_layout_follow_the_model(decay_scenario: fd.Scenario) -> None:
     assert len(sim.valve_names) == 40
     assert sim.pump_names == ["AP.pump", "AS.pump", "FP.pump", "FS.pump"]
     layout = sim.layout
-    assert layout["size"] == 13 + 32 + 40 + 1
+    assert layout["size"] == 13 + 32 + 40 + 1 + 2 * 2  # + position and speed of 2 rail cranes
+    assert sim.crane_names == ["crane_port", "crane_starboard"]
     assert sim.state().shape == (layout["size"],)
 
 

@@ -1,7 +1,9 @@
 """The accident scenarios of data/scenarios/accidents/: statuses, safety timelines and physics.
 
 References (each test names its own): Coulomb friction on an inclined plane (a vessel resting on
-the blocks slides when the heel reaches atan μ); Torricelli's orifice law Q = C_d A √(2 g Δh);
+the blocks slides when the heel reaches atan μ; a crane rolls when the trim exceeds atan μ_r);
+the trimming moment of a shifted mass, Δθ = m Δx / (Δ GM_L); Torricelli's orifice law
+Q = C_d A √(2 g Δh);
 Archimedes for a box pontoon (displacement = total mass, T = m / (ρ L B)); conservation of the
 water in the tanks when no valve to the sea is open. Statuses and the criteria that must be
 violated follow from what each scenario does (docs/accidents.md); no number is copied from a
@@ -22,7 +24,7 @@ import floatdock as fd
 from floatdock.io.scenario import load_scenario
 from floatdock.safety import SLIDING_SPEED, first_violation_of, vessel_lateral_offset
 
-pytestmark = pytest.mark.slow  # seven coupled runs, about 40 s of CPU
+pytestmark = pytest.mark.slow  # eight coupled runs, about 45 s of CPU
 
 ACCIDENTS = Path(__file__).resolve().parents[2] / "data" / "scenarios" / "accidents"
 NAMES = sorted(p.stem for p in ACCIDENTS.glob("*.toml"))
@@ -48,6 +50,7 @@ def _violated(ds: xr.Dataset) -> set[str]:
 
 EXPECTED_STATUS = {
     "corrosion_hole": "completed",
+    "crane_rolls_along_wall": "completed",
     "improper_valve_sequence": "capsized",
     "overloaded_dock": "completed",
     "power_loss_mid_lift": "completed",
@@ -205,3 +208,40 @@ def test_improper_sequence_trims_by_the_stern_to_the_capsize_limit() -> None:
     assert first in ("trim", "bending_moment", "deflection"), first
     trim_violation = float(ds["criterion_first_violation"].sel(criterion="trim"))
     assert np.isfinite(trim_violation) and trim_violation < float(end.time)
+
+
+def test_cranes_roll_down_the_trim_and_trim_the_dock_further() -> None:
+    """Both cranes, brakes failed, roll aft into the buffers; the trim grows by m Δx / (Δ GM_L).
+
+    The dock is trimmed by the stern (negative trim) beyond atan μ_r (0.17°) when the power
+    fails, so both cranes roll aft and end on the aft buffers (x_min, less the buffer spring's
+    static compression, < 3 cm). At the end, at rest (5 % damping, 8 min after the impacts),
+    the trim has changed from the initial equilibrium's by Σ m Δx / (Δ GM_L) of that
+    equilibrium (its displacement and fluid GM_L): 2 % (the linear theory at 1°, with the wall
+    tanks' free surfaces shifting as the trim doubles). The operating limit of 0.5° is first
+    broken while the cranes roll, after the power loss and before they reach the buffers.
+    """
+    scenario, ds = run("crane_rolls_along_wall")
+    cranes = [p for p in scenario.dock.lightship.point_masses if p.rail is not None]
+    blackout = _phase_start(ds, 1)
+    at_blackout = ds.sel(time=blackout)
+    mu = cranes[0].rail.rolling_resistance
+    assert abs(float(at_blackout.dock_trim)) > math.degrees(math.atan(mu))
+    assert float(at_blackout.dock_trim) < 0.0  # by the stern: the cranes roll aft
+    end = ds.isel(time=-1)
+    for k, crane in enumerate(cranes):
+        x = float(end.crane_position[k])
+        assert crane.rail.x_min - 0.03 < x <= crane.rail.x_min
+        assert abs(float(end.crane_velocity[k])) < 1e-3
+    moment = sum(c.mass * (float(end.crane_position[k]) - c.position[0])
+                 for k, c in enumerate(cranes))
+    sim_ds0 = ds.isel(time=0)
+    closed = float(sim_ds0.dock_trim) + math.degrees(
+        moment / (float(sim_ds0.displacement) * float(sim_ds0.gm_l))
+    )
+    assert float(end.dock_trim) == pytest.approx(closed, rel=0.02)
+    first = first_violation_of(ds)
+    assert first["criterion"] == "trim"
+    arrival = float(ds.time.where(ds.crane_position.min("crane") <= cranes[0].rail.x_min)
+                    .min())
+    assert blackout < first["time"] < arrival

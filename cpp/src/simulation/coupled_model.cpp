@@ -95,6 +95,36 @@ void validate_coupled_model(const CoupledModel& model) {
   require(std::isfinite(model.valve_seal_angle) && model.valve_seal_angle >= 0.0 &&
               model.valve_seal_angle < 0.2,
           "valve_seal_angle " + number(model.valve_seal_angle) + " rad; expected in [0, 0.2)");
+  for (std::size_t i = 0; i < model.cranes.size(); ++i) {
+    const RailCrane& c = model.cranes[i];
+    const std::string who = "crane '" + c.name + "': ";
+    require(!c.name.empty(), "crane " + std::to_string(i) + ": empty name; expected a name");
+    for (std::size_t j = 0; j < i; ++j) {
+      require(model.cranes[j].name != c.name, who + "the name is used twice; expected unique names");
+    }
+    require(std::isfinite(c.mass) && c.mass > 0.0,
+            who + "mass " + number(c.mass) + " kg; expected a positive mass");
+    require(c.p_DC_D.allFinite(), who + "position is not finite");
+    require(std::isfinite(c.x_min) && std::isfinite(c.x_max) && c.x_min < c.x_max,
+            who + "rail [" + number(c.x_min) + ", " + number(c.x_max) +
+                "] m; expected x_min < x_max");
+    require(c.p_DC_D.x() >= c.x_min && c.p_DC_D.x() <= c.x_max,
+            who + "x = " + number(c.p_DC_D.x()) + " m; expected on its rail [" + number(c.x_min) +
+                ", " + number(c.x_max) + "] m");
+    require(std::isfinite(c.rolling_resistance) && c.rolling_resistance >= 0.0 &&
+                c.rolling_resistance <= 0.5,
+            who + "rolling_resistance " + number(c.rolling_resistance) + "; expected in [0, 0.5]");
+    require(std::isfinite(c.travel_speed) && c.travel_speed > 0.0,
+            who + "travel_speed " + number(c.travel_speed) + " m/s; expected > 0");
+    require(std::isfinite(c.acceleration) && c.acceleration > 0.0,
+            who + "acceleration " + number(c.acceleration) + " m/s²; expected > 0");
+    require(std::isfinite(c.buffer_period) && c.buffer_period > 0.0,
+            who + "buffer_period " + number(c.buffer_period) + " s; expected > 0");
+    require(std::isfinite(c.buffer_damping_ratio) && c.buffer_damping_ratio >= 0.0 &&
+                c.buffer_damping_ratio <= 2.0,
+            who + "buffer_damping_ratio " + number(c.buffer_damping_ratio) +
+                "; expected in [0, 2]");
+  }
   if (model.girder && model.girder->coupling != GirderCoupling::kNone) {
     const GirderModel& girder = *model.girder;
     const auto& x = model.dock.sections.stations;

@@ -41,8 +41,18 @@ struct CoupledSystem::Workspace {
         volumes(static_cast<Eigen::Index>(model.tanks.size())),
         no_offsets(0) {
     if (model.vessel) vessel.emplace(model.vessel->body.sections);
+    const auto cranes = static_cast<Eigen::Index>(model.cranes.size());
+    rail.resize(model.cranes.size());
+    rail_x.setZero(cranes);
+    rail_m.setZero(cranes);
+    for (std::size_t i = 0; i < model.cranes.size(); ++i) {
+      rail[i].mass = model.cranes[i].mass;
+      rail[i].p_BC_B = model.cranes[i].p_DC_D;
+      rail_m[static_cast<Eigen::Index>(i)] = model.cranes[i].mass;
+    }
     if (model.girder && model.girder->coupling != GirderCoupling::kNone) {
-      girder.emplace(*model.girder, model.dock.sections.stations, model.tanks, model.blocks);
+      girder.emplace(*model.girder, model.dock.sections.stations, model.tanks, model.blocks,
+                     cranes);
       girder_base = girder->deflection();
     }
   }
@@ -75,7 +85,19 @@ struct CoupledSystem::Workspace {
   // residual (the warm start, restored like the network's solution).
   std::optional<GirderSolver> girder;
   Eigen::VectorXd girder_base;
+  // The rail cranes at the current evaluation (positions and rates from y, y').
+  std::vector<RailPointMass> rail;
+  Eigen::VectorXd rail_x, rail_m;
 };
+
+const char* to_string(CraneMode mode) {
+  switch (mode) {
+    case CraneMode::kBraked: return "braked";
+    case CraneMode::kDriven: return "driven";
+    case CraneMode::kFree: return "free";
+  }
+  return "unknown";
+}
 
 CoupledSystem::CoupledSystem(CoupledModel model) : model_(std::move(model)) {
   validate_coupled_model(model_);
@@ -88,7 +110,14 @@ CoupledSystem::CoupledSystem(CoupledModel model) : model_(std::move(model)) {
   layout_.tanks = 13 * layout_.bodies;
   layout_.valves = layout_.tanks + layout_.tank_count;
   layout_.sea = layout_.valves + layout_.valve_count;
-  layout_.size = layout_.sea + 1;
+  layout_.crane_count = static_cast<int>(model_.cranes.size());
+  layout_.cranes = layout_.sea + 1;
+  layout_.size = layout_.cranes + 2 * layout_.crane_count;
+  crane_commands_.mode.assign(model_.cranes.size(), CraneMode::kBraked);
+  crane_commands_.target.resize(layout_.crane_count);
+  for (int i = 0; i < layout_.crane_count; ++i) {
+    crane_commands_.target[i] = model_.cranes[static_cast<std::size_t>(i)].p_DC_D.x();
+  }
   commands_ = hydraulics::default_inputs(net);
   commands_.pump_speed.setZero();
   commands_.valve_opening.setZero();
@@ -194,6 +223,11 @@ void CoupledSystem::girder_loads(const Eigen::Ref<const Eigen::VectorXd>& y,
   s.R_WB = w.dock.R_WB;
   s.water = &w.tanks.states;
   s.blocks = blocks ? &w.blocks : nullptr;
+  if (layout_.crane_count > 0) {
+    for (int i = 0; i < layout_.crane_count; ++i) w.rail_x[i] = y[layout_.cranes + 2 * i];
+    s.rail_mass_x = &w.rail_x;
+    s.rail_mass = &w.rail_m;
+  }
   // ν for the centripetal terms; ν̇ stays 0: the rigid-body relief of the loads' imbalance
   // is the d'Alembert load of the acceleration they cause, distributed like the mass — the
   // same as −μ ν̇ plus the relief of the added-mass and damping forces — and it keeps F linear
@@ -261,6 +295,10 @@ void CoupledSystem::body_rows(const Eigen::Ref<const Eigen::VectorXd>& y,
   const bool blocks = evaluate_blocks(y);
   if (model_.vessel) dock.tau_B += in_body_axes(w.dock.R_WB, w.link_loads.F_Do_W);
   if (blocks) dock.tau_B += in_body_axes(w.dock.R_WB, w.block_loads.F_Do_W);
+  if (layout_.crane_count > 0) {
+    fill_rail_masses(y, yp);
+    dock.rail_masses = &w.rail;
+  }
   floating_body_rows(model_.dock, w.dock, rho, g, dock, y.segment(0, 13), yp.segment(0, 13),
                      r.segment(0, 13));
   if (model_.vessel) {
@@ -270,6 +308,80 @@ void CoupledSystem::body_rows(const Eigen::Ref<const Eigen::VectorXd>& y,
     floating_body_rows(model_.vessel->body, *w.vessel, rho, g, vessel,
                        y.segment(layout_.vessel, 13), yp.segment(layout_.vessel, 13),
                        r.segment(layout_.vessel, 13));
+  }
+}
+
+// --- the rail cranes ---------------------------------------------------------------------------
+
+namespace {
+
+// Speed band (fraction of the travel speed) within which a crane's drive or brake eases off
+// its full acceleration: a time constant δ_u / a of 0.1 s at the defaults.
+constexpr double kCraneSpeedBand = 0.02;
+// Time constant (s) of the regularised rolling resistance's stick: a crane whose driving
+// acceleration is below the resistance comes to rest within a few τ_s.
+constexpr double kCraneStickTime = 0.05;
+
+double saturate(double u) { return std::clamp(u, -1.0, 1.0); }
+
+}  // namespace
+
+void CoupledSystem::fill_rail_masses(const Eigen::Ref<const Eigen::VectorXd>& y,
+                                     const Eigen::Ref<const Eigen::VectorXd>& yp) {
+  for (int i = 0; i < layout_.crane_count; ++i) {
+    RailPointMass& c = ws_->rail[static_cast<std::size_t>(i)];
+    const int o = layout_.cranes + 2 * i;
+    c.p_BC_B.x() = y[o];
+    c.speed = y[o + 1];
+    c.acceleration = yp[o + 1];
+  }
+}
+
+// The crane rows (see the file comment); needs evaluate_body_state first (the dock's attitude).
+void CoupledSystem::crane_rows(const Eigen::Ref<const Eigen::VectorXd>& y,
+                               const Eigen::Ref<const Eigen::VectorXd>& yp,
+                               Eigen::Ref<Eigen::VectorXd> r) {
+  if (layout_.crane_count == 0) return;
+  const double g = model_.environment.g;
+  const Eigen::Vector3d down_B = ws_->dock.R_WB.transpose() * Eigen::Vector3d(0.0, 0.0, -1.0);
+  const Eigen::Vector3d v = y.segment<3>(layout_.velocity);
+  const Eigen::Vector3d omega = y.segment<3>(layout_.velocity + 3);
+  const Eigen::Vector3d v_dot = yp.segment<3>(layout_.velocity);
+  const Eigen::Vector3d omega_dot = yp.segment<3>(layout_.velocity + 3);
+  for (int i = 0; i < layout_.crane_count; ++i) {
+    const RailCrane& crane = model_.cranes[static_cast<std::size_t>(i)];
+    const int o = layout_.cranes + 2 * i;
+    const double s = y[o], u = y[o + 1];
+    r[o] = yp[o] - u;
+    const double a = crane.acceleration, band = kCraneSpeedBand * crane.travel_speed;
+    switch (crane_commands_.mode[static_cast<std::size_t>(i)]) {
+      case CraneMode::kBraked:
+        r[o + 1] = yp[o + 1] + a * saturate(u / band);
+        break;
+      case CraneMode::kDriven: {
+        const double speed = crane.travel_speed, stop_distance = speed * speed / a;
+        const double target = std::clamp(crane_commands_.target[i], crane.x_min, crane.x_max);
+        const double desired = speed * saturate((target - s) / stop_distance);
+        r[o + 1] = yp[o + 1] - a * saturate((desired - u) / band);
+        break;
+      }
+      case CraneMode::kFree: {
+        const Eigen::Vector3d c(s, crane.p_DC_D.y(), crane.p_DC_D.z());
+        const double centripetal = (omega.cross(v) + omega.cross(omega.cross(c))).x();
+        // End buffers: spring and damper beyond the rail's ends, never pulling.
+        const double w_b = 2.0 * core::kPi / crane.buffer_period;
+        const double k = w_b * w_b, damping = 2.0 * crane.buffer_damping_ratio * w_b;
+        double buffer = 0.0;
+        if (s > crane.x_max) buffer = std::min(0.0, -k * (s - crane.x_max) - damping * u);
+        if (s < crane.x_min) buffer = std::max(0.0, k * (crane.x_min - s) - damping * u);
+        const double driving = g * down_B.x() - centripetal + buffer;
+        const double limit = crane.rolling_resistance * std::max(0.0, -g * down_B.z());
+        const double resistance = -std::clamp(driving + u / kCraneStickTime, -limit, limit);
+        const double rigid = v_dot.x() + omega_dot.cross(c).x();  // the rail point's, along x
+        r[o + 1] = yp[o + 1] + rigid - driving - resistance;
+        break;
+      }
+    }
   }
 }
 
@@ -350,6 +462,7 @@ bool CoupledSystem::full_residual(const Eigen::Ref<const Eigen::VectorXd>& y,
   const bool solved = solve_network_state(y);
   body_rows(y, yp, r.head(layout_.tanks));
   balance_rows(y, yp, r);
+  crane_rows(y, yp, r);
   return solved;
 }
 
@@ -399,6 +512,17 @@ void CoupledSystem::build_pattern() {
     add_balance(c);
   }
   add(layout_.sea, layout_.sea);
+  // Rail cranes: their columns reach the body rows (mass, weight and inertia at s) and their
+  // own rows; their rows see the dock's pose and velocity (gravity along the rail, ν̇, ν).
+  for (int i = 0; i < layout_.crane_count; ++i) {
+    const int o = layout_.cranes + 2 * i;
+    for (int c = o; c < o + 2; ++c) {
+      for (int row = 0; row < body_rows_end; ++row) add(row, c);
+      add(o, c);
+      add(o + 1, c);
+    }
+    for (int c = 0; c < 13; ++c) add(o + 1, c);
+  }
   column_starts_.assign(1, 0);
   row_indices_.clear();
   for (auto& column : rows) {
@@ -438,8 +562,26 @@ void CoupledSystem::assemble_jacobian(double cj, const Eigen::Ref<const Eigen::V
       J.block<6, 6>(o + 7, o + 7) += cj * body.MA;
     }
   }
+  // The cranes' y' terms: cj on ṡ and u̇; a free crane's row sees the rail point's
+  // acceleration eₓ·(v̇ + ω̇ × c) and the free dock's rows m u̇ (eₓ; c × eₓ).
+  const int crane_rows_count = 2 * layout_.crane_count;
+  for (int i = 0; i < layout_.crane_count; ++i) {
+    const int o = layout_.cranes + 2 * i;
+    J(o, o) += cj;
+    J(o + 1, o + 1) += cj;
+    const RailCrane& crane = model_.cranes[static_cast<std::size_t>(i)];
+    Vector6d rail_row;  // ∂(eₓ·(v̇ + ω̇ × c))/∂ν̇ = (eₓ; c × eₓ)
+    rail_row << 1.0, 0.0, 0.0, 0.0, crane.p_DC_D.z(), -crane.p_DC_D.y();
+    if (model_.motion == BodyMotion::kFree) {
+      if (crane_commands_.mode[static_cast<std::size_t>(i)] == CraneMode::kFree) {
+        J.block<1, 6>(o + 1, 7) += cj * rail_row.transpose();
+      }
+      J.block<6, 1>(7, o + 1) += cj * crane.mass * rail_row;
+    }
+  }
   // Velocity columns: differences of the body rows (Coriolis, damping, ropes' and blocks'
-  // damping and friction); the hull, tanks and network do not depend on ν.
+  // damping and friction) and of the crane rows; the hull, tanks and network do not depend
+  // on ν.
   w.y1 = y;
   for (int b = 0; b < layout_.bodies; ++b) {
     for (int k = 7; k < 13; ++k) {
@@ -448,8 +590,26 @@ void CoupledSystem::assemble_jacobian(double cj, const Eigen::Ref<const Eigen::V
       w.y1[c] = y[c] + h;
       body_rows(w.y1, yp, w.r1.head(nbody));
       J.block(0, c, nbody, 1) += (w.r1.head(nbody) - w.r0.head(nbody)) / h;
+      if (b == 0 && crane_rows_count > 0) {
+        crane_rows(w.y1, yp, w.r1);
+        J.block(layout_.cranes, c, crane_rows_count, 1) +=
+            (w.r1.segment(layout_.cranes, crane_rows_count) -
+             w.r0.segment(layout_.cranes, crane_rows_count)) / h;
+      }
       w.y1[c] = y[c];
     }
+  }
+  // Crane columns (s, u): differences of the body rows and the crane rows.
+  for (int c = layout_.cranes; c < layout_.cranes + crane_rows_count; ++c) {
+    const double h = 1e-6 * std::max(1.0, std::abs(y[c]));
+    w.y1[c] = y[c] + h;
+    body_rows(w.y1, yp, w.r1.head(nbody));
+    crane_rows(w.y1, yp, w.r1);
+    J.block(0, c, nbody, 1) += (w.r1.head(nbody) - w.r0.head(nbody)) / h;
+    J.block(layout_.cranes, c, crane_rows_count, 1) +=
+        (w.r1.segment(layout_.cranes, crane_rows_count) -
+         w.r0.segment(layout_.cranes, crane_rows_count)) / h;
+    w.y1[c] = y[c];
   }
   body_rows(y, yp, w.r1.head(nbody));  // leave the bodies' matrices at y
   for (int j = 0; j < layout_.tank_count; ++j) J(layout_.tanks + j, layout_.tanks + j) += cj;
@@ -473,6 +633,11 @@ void CoupledSystem::assemble_jacobian(double cj, const Eigen::Ref<const Eigen::V
       J.block(0, c, nbody, 1) += (w.r1.head(nbody) - w.r0.head(nbody)) / h;
       J.block(layout_.tanks, c, nb, 1) +=
           (w.r1.segment(layout_.tanks, nb) - w.r0.segment(layout_.tanks, nb)) / h;
+      if (b == 0 && crane_rows_count > 0) {
+        J.block(layout_.cranes, c, crane_rows_count, 1) +=
+            (w.r1.segment(layout_.cranes, crane_rows_count) -
+             w.r0.segment(layout_.cranes, crane_rows_count)) / h;
+      }
       w.y1[c] = y[c];
     }
   }
@@ -776,6 +941,11 @@ void CoupledSystem::initial_state(const Eigen::Vector3d& p_WDo_W, const Eigen::Q
   }
   y.segment(layout_.tanks, layout_.tank_count) = volumes;
   y.segment(layout_.valves, layout_.valve_count) = valve_openings;
+  for (int i = 0; i < layout_.crane_count; ++i) {  // at their start positions, braked
+    y[layout_.cranes + 2 * i] = model_.cranes[static_cast<std::size_t>(i)].p_DC_D.x();
+    crane_commands_.mode[static_cast<std::size_t>(i)] = CraneMode::kBraked;
+    crane_commands_.target[i] = y[layout_.cranes + 2 * i];
+  }
   commands_.valve_opening = valve_openings;
   reset_tank_gates(y);
   evaluate_body_state(y);
@@ -815,9 +985,32 @@ void CoupledSystem::consistent_derivative(const Eigen::Ref<const Eigen::VectorXd
   full_residual(y, yp, ws_->r1);
   const int n_diff = layout_.size;
   yp.head(n_diff) = -ws_->r1.head(n_diff);
-  if (model_.motion == BodyMotion::kFree) {
+  const int nc = layout_.crane_count;
+  if (nc == 0 && model_.motion == BodyMotion::kFree) {
     const Vector6d rhs = ws_->r1.segment<6>(7);
     yp.segment<6>(7) = -ws_->dock.MA.ldlt().solve(rhs);
+  } else if (nc > 0) {
+    // The dock's ν̇ and the cranes' u̇ together: [M + A, Σ m Jᵀ; K J, I] (K: free cranes).
+    const bool free_dock = model_.motion == BodyMotion::kFree;
+    Eigen::MatrixXd E = Eigen::MatrixXd::Identity(6 + nc, 6 + nc);
+    Eigen::VectorXd rhs(6 + nc);
+    rhs.head<6>() = ws_->r1.segment<6>(7);
+    if (free_dock) E.topLeftCorner<6, 6>() = ws_->dock.MA;
+    for (int i = 0; i < nc; ++i) {
+      const RailCrane& crane = model_.cranes[static_cast<std::size_t>(i)];
+      const int o = layout_.cranes + 2 * i;
+      rhs[6 + i] = ws_->r1[o + 1];
+      if (!free_dock) continue;
+      Vector6d rail_row;
+      rail_row << 1.0, 0.0, 0.0, 0.0, crane.p_DC_D.z(), -crane.p_DC_D.y();
+      E.block<6, 1>(0, 6 + i) = crane.mass * rail_row;
+      if (crane_commands_.mode[static_cast<std::size_t>(i)] == CraneMode::kFree) {
+        E.block<1, 6>(6 + i, 0) = rail_row.transpose();
+      }
+    }
+    const Eigen::VectorXd x = -E.partialPivLu().solve(rhs);
+    yp.segment<6>(7) = x.head<6>();
+    for (int i = 0; i < nc; ++i) yp[layout_.cranes + 2 * i + 1] = x[6 + i];
   }
   if (model_.vessel) {
     const Vector6d rhs = ws_->r1.segment<6>(layout_.vessel + 7);
@@ -839,12 +1032,21 @@ Eigen::VectorXd CoupledSystem::absolute_tolerances(double scale) const {
     atol.segment<3>(o + 10).setConstant(1e-7);  // angular velocity, rad/s
   }
   atol.segment(layout_.tanks, layout_.tank_count).setConstant(1e-3);  // m³
-  // Valve openings to 1e-3 rad (0.06°), far inside the controllers' 1° command dead band: at
-  // 1e-5 rad IDA resolved each actuator's 0.3 s approach to its command to 6e-4°, 2.4× the
-  // steps of a controlled docking for 5e-5° of heel (docs/simulation.md).
-  atol.segment(layout_.valves, layout_.valve_count).setConstant(1e-3);  // rad
+  // Valve openings to 3e-4 rad (0.017°), far inside the controllers' 1° command dead band: at
+  // 1e-5 rad IDA resolved each actuator's 0.3 s approach to its command to 6e-4°, twice the
+  // steps of a controlled docking for 1e-4° of heel (docs/simulation.md).
+  atol.segment(layout_.valves, layout_.valve_count).setConstant(3e-4);  // rad
   atol[layout_.sea] = 1e-3;  // m³
+  for (int i = 0; i < layout_.crane_count; ++i) {
+    atol[layout_.cranes + 2 * i] = 1e-4;      // crane position, m
+    atol[layout_.cranes + 2 * i + 1] = 1e-5;  // crane speed, m/s
+  }
   return atol * scale;
+}
+
+double CoupledSystem::tolerance_factor() const {
+  const double n = layout_.size, cranes = 2.0 * layout_.crane_count;
+  return std::sqrt((n - cranes) / n);
 }
 
 // --- outputs ----------------------------------------------------------------------------------
@@ -915,6 +1117,18 @@ void CoupledSystem::evaluate_outputs(const Eigen::Ref<const Eigen::VectorXd>& y,
   const double rho = model_.environment.rho, g = model_.environment.g;
   const hydrostatics::HydrostaticProperties h =
       hydrostatics::hydrostatic_properties(model_.dock.sections, w.dock.pose, w.dock.hull, rho, g);
+  // The rail cranes count with the water as masses at their current positions.
+  const int nc = layout_.crane_count;
+  out.crane_position.resize(nc);
+  out.crane_velocity.resize(nc);
+  for (int i = 0; i < nc; ++i) {
+    const RailCrane& crane = model_.cranes[static_cast<std::size_t>(i)];
+    const double s = y[layout_.cranes + 2 * i];
+    out.crane_position[i] = s;
+    out.crane_velocity[i] = y[layout_.cranes + 2 * i + 1];
+    water_mass += crane.mass;
+    water_moment += crane.mass * Eigen::Vector3d(s, crane.p_DC_D.y(), crane.p_DC_D.z());
+  }
   const auto& lightship = model_.dock.mass;
   out.total_mass = lightship.mass + water_mass;
   out.kg = (lightship.mass * lightship.p_BoBcm_B.z() + water_moment.z()) / out.total_mass;

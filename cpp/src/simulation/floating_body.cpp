@@ -75,6 +75,13 @@ void floating_body_rows(const FloatingBodyModel& model, FloatingBodyState& s, do
       point_moment += w.mass * w.centroid_body;
     }
   }
+  if (loads.rail_masses != nullptr) {
+    for (const auto& c : *loads.rail_masses) {
+      add_point_mass(c.mass, c.p_BC_B, M);
+      point_mass += c.mass;
+      point_moment += c.mass * c.p_BC_B;
+    }
+  }
   tau.head<3>() += point_mass * g * down_B;
   tau.tail<3>() += point_moment.cross(g * down_B);
   s.point_mass = point_mass;
@@ -137,6 +144,15 @@ void floating_body_rows(const FloatingBodyModel& model, FloatingBodyState& s, do
   s.MA = MA;
   s.B = B;
   r.segment<6>(7) = MA * nu_dot + dynamics::coriolis_centripetal_force(M, nu) + B * nu - tau;
+  if (loads.rail_masses != nullptr) {
+    // The rail masses' acceleration relative to the body (the rigid part is in M and C(ν)).
+    for (const auto& c : *loads.rail_masses) {
+      const Eigen::Vector3d a_rel =
+          Eigen::Vector3d(c.acceleration, 0.0, 0.0) + 2.0 * omega.cross(Eigen::Vector3d(c.speed, 0.0, 0.0));
+      r.segment<3>(7) += c.mass * a_rel;
+      r.segment<3>(10) += c.mass * c.p_BC_B.cross(a_rel);
+    }
+  }
 }
 
 }  // namespace floatdock::simulation

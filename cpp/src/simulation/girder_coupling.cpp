@@ -53,7 +53,7 @@ double point_acceleration_z(const dynamics::Vector6d& nu, const dynamics::Vector
 
 GirderSolver::GirderSolver(const GirderModel& model, const std::vector<double>& stations,
                            const hydrostatics::TankSet& tanks,
-                           const contact::DockingBlocks& blocks)
+                           const contact::DockingBlocks& blocks, Eigen::Index rail_masses)
     : model_(&model),
       tanks_(&tanks),
       solver_(structure::BeamModel(as_vector(stations), model.sections, Eigen::VectorXd(),
@@ -112,7 +112,12 @@ GirderSolver::GirderSolver(const GirderModel& model, const std::vector<double>& 
     }
   }
   slab_points_ = 0;  // the slabs' buoyancy is distributed (uniform and linear parts)
-  mass_points_ = model.point_mass.size();
+  rail_masses_ = rail_masses;
+  mass_points_ = model.point_mass.size() + rail_masses;
+  point_x_.setConstant(mass_points_, x(0));
+  point_m_.setZero(mass_points_);
+  point_x_.head(model.point_mass.size()) = model.point_mass_x;
+  point_m_.head(model.point_mass.size()) = model.point_mass;
   block_points_ = block_count;
   const Index points = slab_points_ + mass_points_ + block_points_ + nodes;
   loads_.distributed.setZero(elements);
@@ -120,7 +125,7 @@ GirderSolver::GirderSolver(const GirderModel& model, const std::vector<double>& 
   loads_.point_positions.setZero(points);
   loads_.point_forces.setZero(points);
   for (Index i = 0; i < mass_points_; ++i) {
-    loads_.point_positions(slab_points_ + i) = model.point_mass_x(i);
+    loads_.point_positions(slab_points_ + i) = point_x_(i);
   }
   for (Index i = 0; i < block_points_; ++i) {
     loads_.point_positions(slab_points_ + mass_points_ + i) =
@@ -217,9 +222,16 @@ void GirderSolver::assemble_loads(const GirderLoadState& s, bool relieve) {
     loads_.distributed(e) = force / length;
     loads_.distributed_slope(e) = 12.0 * moment / (length * length * length);
   }
+  if (s.rail_mass_x != nullptr && s.rail_mass != nullptr) {
+    const Index fixed = mass_points_ - rail_masses_;
+    for (Index i = 0; i < rail_masses_; ++i) {
+      point_x_(fixed + i) = std::clamp((*s.rail_mass_x)(i), x(0), x(x.size() - 1));
+      point_m_(fixed + i) = (*s.rail_mass)(i);
+      loads_.point_positions(slab_points_ + fixed + i) = point_x_(fixed + i);
+    }
+  }
   for (Index i = 0; i < mass_points_; ++i) {
-    const double px = model_->point_mass_x(i);
-    loads_.point_forces(slab_points_ + i) = model_->point_mass(i) * gravity_and_inertia(px);
+    loads_.point_forces(slab_points_ + i) = point_m_(i) * gravity_and_inertia(point_x_(i));
   }
   // Block reactions on the dock (body z, + up: the blocks press the dock down).
   if (s.blocks != nullptr) {
@@ -263,8 +275,8 @@ void GirderSolver::relieve_imbalance(bool apply) {
     total += std::abs(loads_.point_forces(i));
   }
   for (Index i = 0; i < mass_points_; ++i) {
-    mass += model_->point_mass(i);
-    mass_moment += model_->point_mass(i) * model_->point_mass_x(i);
+    mass += point_m_(i);
+    mass_moment += point_m_(i) * point_x_(i);
   }
   load_imbalance_ = total > 0.0 ? std::abs(force) / total : 0.0;
   if (!apply || !(mass > 0.0)) return;
@@ -275,8 +287,8 @@ void GirderSolver::relieve_imbalance(bool apply) {
     inertia += element_mass_(e) * (d * d + length * length / 12.0) + 2.0 * element_moment_(e) * d;
   }
   for (Index i = 0; i < mass_points_; ++i) {
-    const double d = model_->point_mass_x(i) - x_g;
-    inertia += model_->point_mass(i) * d * d;
+    const double d = point_x_(i) - x_g;
+    inertia += point_m_(i) * d * d;
   }
   relief_a_ = force / mass;
   relief_alpha_ = inertia > 0.0 ? (moment - force * (x_g - x(0))) / inertia : 0.0;
@@ -297,8 +309,8 @@ void GirderSolver::apply_relief(double x_g) {
     loads_.distributed_slope(e) += 12.0 * about_mid / (length * length * length);
   }
   for (Index i = 0; i < mass_points_; ++i) {
-    const double d = model_->point_mass_x(i) - x_g;
-    loads_.point_forces(slab_points_ + i) -= model_->point_mass(i) * (a_g + alpha * d);
+    const double d = point_x_(i) - x_g;
+    loads_.point_forces(slab_points_ + i) -= point_m_(i) * (a_g + alpha * d);
   }
 }
 

@@ -49,8 +49,10 @@ void copy_to(const Vector& v, std::vector<double>& out) {
 
 IdaOptions ida_options(const SimulationOptions& options, const CoupledSystem& system) {
   IdaOptions ida;
-  ida.relative_tolerance = options.relative_tolerance;
-  ida.absolute_tolerances = system.absolute_tolerances(options.absolute_tolerance_scale);
+  // Idle crane states must not dilute the error norm (CoupledSystem::tolerance_factor).
+  const double factor = system.tolerance_factor();
+  ida.relative_tolerance = options.relative_tolerance * factor;
+  ida.absolute_tolerances = system.absolute_tolerances(options.absolute_tolerance_scale) * factor;
   ida.linear_solver = options.linear_solver;
   ida.max_num_steps = options.max_num_steps;
   ida.max_order = options.max_order;
@@ -180,8 +182,60 @@ void Simulation::set_valve_stuck(int valve, bool stuck, double opening) {
 
 void Simulation::set_power_loss(bool lost) {
   sample_pending_ = true;
+  // Fail-safe crane brakes apply when the drives lose power.
+  if (lost) {
+    for (auto& mode : system_->crane_commands().mode) {
+      if (mode == CraneMode::kDriven) {
+        mode = CraneMode::kBraked;
+        dirty_ = true;
+      }
+    }
+  }
   if (system_->commands().power_loss == lost) return;
   system_->commands().power_loss = lost;
+  dirty_ = true;
+}
+
+namespace {
+
+void check_crane(const CoupledSystem& system, int crane) {
+  const int n = static_cast<int>(system.model().cranes.size());
+  if (crane < 0 || crane >= n) {
+    throw InputError("crane index " + std::to_string(crane) + ": expected in [0, " +
+                     std::to_string(n) + ")");
+  }
+}
+
+}  // namespace
+
+void Simulation::set_crane_target(int crane, double target) {
+  check_crane(*system_, crane);
+  const RailCrane& model = system_->model().cranes[static_cast<std::size_t>(crane)];
+  if (!std::isfinite(target)) {
+    throw InputError("crane '" + model.name + "' target " + std::to_string(target) +
+                     " m; expected a finite body x");
+  }
+  if (system_->commands().power_loss) {
+    throw InputError("crane '" + model.name +
+                     "' target: the power is lost; expected power for a driven travel");
+  }
+  sample_pending_ = true;
+  auto& c = system_->crane_commands();
+  const auto i = static_cast<std::size_t>(crane);
+  const double x = std::clamp(target, model.x_min, model.x_max);
+  if (c.mode[i] == CraneMode::kDriven && c.target[crane] == x) return;
+  c.mode[i] = CraneMode::kDriven;
+  c.target[crane] = x;
+  dirty_ = true;
+}
+
+void Simulation::set_crane_brake(int crane, bool released) {
+  check_crane(*system_, crane);
+  sample_pending_ = true;
+  auto& mode = system_->crane_commands().mode[static_cast<std::size_t>(crane)];
+  const CraneMode next = released ? CraneMode::kFree : CraneMode::kBraked;
+  if (mode == next) return;
+  mode = next;
   dirty_ = true;
 }
 
@@ -490,6 +544,7 @@ SavedState Simulation::save() const {
   s.y = y_;
   s.yp = yp_;
   s.commands = system_->commands();
+  s.cranes = system_->crane_commands();
   s.network = system_->network_state();
   s.girder = system_->girder_state();
   s.tank_gives = system_->tank_gives();
@@ -509,6 +564,14 @@ void Simulation::restore(const SavedState& saved) {
   }
   hydraulics::check_inputs(system_->model().network, saved.commands);
   system_->commands() = saved.commands;
+  if (saved.cranes.mode.size() == system_->model().cranes.size() &&
+      saved.cranes.target.size() == static_cast<Eigen::Index>(saved.cranes.mode.size())) {
+    system_->crane_commands() = saved.cranes;
+  } else if (!system_->model().cranes.empty()) {
+    throw InputError("restore: the saved state has " + std::to_string(saved.cranes.mode.size()) +
+                     " crane commands; expected " +
+                     std::to_string(system_->model().cranes.size()));
+  }
   system_->set_tank_gates(saved.tank_gives, saved.tank_takes);
   system_->set_network_state(saved.network);
   system_->set_girder_state(saved.girder);

@@ -40,7 +40,16 @@ from floatdock.io.schema import (
     validate,
 )
 from floatdock.io.tanks import TANK_FIELDS, Tank, tanks_from_records
-from floatdock.io.units import DIMENSIONLESS, LENGTH, MASS, PRESSURE, STIFFNESS, UnitError
+from floatdock.io.units import (
+    ACCELERATION,
+    DIMENSIONLESS,
+    LENGTH,
+    MASS,
+    PRESSURE,
+    STIFFNESS,
+    VELOCITY,
+    UnitError,
+)
 
 Vector3 = tuple[float, float, float]
 
@@ -53,11 +62,49 @@ _POSITION = Numbers(_LENGTH, size=3, what="a position [x, y, z]")
 #: Guard against a spacing that would expand a row into millions of blocks.
 MAX_BLOCKS_PER_ROW = 10_000
 
+#: Rolling resistance coefficient of a rail crane rolling free (force / wheel load): 0.003 is
+#: steel wheels on steel rail with their bearings (textbook range 0.001–0.005; an assumption,
+#: not a measured value for a particular crane).
+CRANE_ROLLING_RESISTANCE = 0.003
+
+#: Driven long-travel speed of a rail crane, m/s: 0.5 m/s = 30 m/min, mid-range of the
+#: 20–40 m/min of shipyard and dock wall cranes (an assumed typical value).
+CRANE_TRAVEL_SPEED = 0.5
+
+#: Acceleration (and braking deceleration) of a crane's travel drive, m/s²: 0.1 m/s² brings
+#: it to 30 m/min in 5 s, a typical soft-start ramp for a heavy gantry (assumed).
+CRANE_ACCELERATION = 0.1
+
 POINT_MASS_TABLE = Table(
     fields=(
         Field("name", Text(name=True, what="a point mass name")),
         Field("mass", _POSITIVE_MASS, doc="kg"),
         Field("position", _POSITION, doc="centre of mass, body frame, m"),
+        Field(
+            "rail",
+            Numbers(_LENGTH, size=2, ascending=True, what="an interval [x_min, x_max]"),
+            required=False,
+            doc="the mass runs on a rail along body x between these ends (its centre of mass "
+            "at the end buffers), m: a travelling crane",
+        ),
+        Field(
+            "rolling_resistance",
+            Quantity(DIMENSIONLESS, (0.0, 0.5)),
+            required=False,
+            doc=f"rail only: rolling resistance coefficient (default {CRANE_ROLLING_RESISTANCE})",
+        ),
+        Field(
+            "travel_speed",
+            Quantity(VELOCITY, "positive"),
+            required=False,
+            doc=f"rail only: driven travel speed, m/s (default {CRANE_TRAVEL_SPEED} = 30 m/min)",
+        ),
+        Field(
+            "acceleration",
+            Quantity(ACCELERATION, "positive"),
+            required=False,
+            doc=f"rail only: drive and brake acceleration, m/s² (default {CRANE_ACCELERATION})",
+        ),
     ),
     what="a point mass table",
 )
@@ -324,12 +371,31 @@ DOCK_SCHEMA = Table(
 
 
 @dataclass(frozen=True)
+class Rail:
+    """The rail a point mass travels on along body x (a crane track on a wall top).
+
+    ``x_min``, ``x_max``: its centre of mass at the end buffers (m); ``rolling_resistance``
+    (force / wheel load), ``travel_speed`` (m/s) and ``acceleration`` (m/s²) of its drive.
+    """
+
+    x_min: float
+    x_max: float
+    rolling_resistance: float = CRANE_ROLLING_RESISTANCE
+    travel_speed: float = CRANE_TRAVEL_SPEED
+    acceleration: float = CRANE_ACCELERATION
+
+
+@dataclass(frozen=True)
 class PointMass:
-    """A concentrated mass (kg) at a body-frame position (m), e.g. a crane."""
+    """A concentrated mass (kg) at a body-frame position (m), e.g. a crane.
+
+    With a ``rail`` it travels along body x (its ``position`` is where a run starts).
+    """
 
     name: str
     mass: float
     position: Vector3
+    rail: Rail | None = None
 
 
 @dataclass(frozen=True)
@@ -606,7 +672,7 @@ def _lightship(record: Record, hull: HullSpec) -> Lightship:
         if item["name"] in names:
             raise item.error("name", "is used twice; expected unique point mass names")
         names.add(item["name"])
-        point_masses.append(PointMass(item["name"], item["mass"], item["position"]))
+        point_masses.append(PointMass(item["name"], item["mass"], item["position"], _rail(item)))
     lightship = Lightship(
         record["mass"],
         record["lcg"],
@@ -625,6 +691,31 @@ def _lightship(record: Record, hull: HullSpec) -> Lightship:
             "within 0.1 %",
         )
     return lightship
+
+
+_RAIL_KEYS = ("rolling_resistance", "travel_speed", "acceleration")
+
+
+def _rail(item: Record) -> Rail | None:
+    """The rail of a point mass, or None; its keys need a ``rail`` and x on it."""
+    if item["rail"] is None:
+        for key in _RAIL_KEYS:
+            if item.given(key):
+                raise item.error(key, "is a rail crane's key; expected it with a 'rail'")
+        return None
+    x_min, x_max = item["rail"]
+    x = item["position"][0]
+    if not x_min <= x <= x_max:
+        raise item.error(
+            "position",
+            f"x = {x:g} m is off its rail [{x_min:g}, {x_max:g}] m; expected x on the rail",
+        )
+    defaults = Rail(x_min, x_max)
+    return Rail(
+        x_min,
+        x_max,
+        *(getattr(defaults, key) if item[key] is None else item[key] for key in _RAIL_KEYS),
+    )
 
 
 def _operating(record: Record | None, hull: HullSpec) -> OperatingFigures | None:

@@ -76,6 +76,8 @@ ACTION_KINDS = (
     "valve_stuck",
     "power_loss",
     "hole_area",
+    "crane_target",
+    "crane_brake",
 )
 
 # ---------------------------------------------------------------------------------------------
@@ -698,6 +700,22 @@ ACTION_TABLE = Table(
             _targets("hole names or selectors"),
             Field("value", Quantity(AREA, "nonnegative"), doc="current area, m²"),
         ),
+        "crane_target": (
+            _targets("rail crane names or the selector \"cranes\""),
+            Field(
+                "value",
+                Quantity(LENGTH),
+                doc="body x to drive the crane to, m (clamped to its rail)",
+            ),
+        ),
+        "crane_brake": (
+            _targets("rail crane names or the selector \"cranes\""),
+            Field(
+                "value",
+                Choice(("released", "applied")),
+                doc="released: the crane rolls free; applied: it stops and holds",
+            ),
+        ),
     },
     what="an action table",
 )
@@ -772,8 +790,9 @@ class Action:
 
     ``set``: ``"valve_opening"`` (deg in [0, 90]), ``"pump_speed"`` (relative, ≥ 0),
     ``"pump_failed"`` (1.0 failed, 0.0 repaired), ``"valve_stuck"`` (the opening it sticks at,
-    deg), ``"power_loss"`` (1.0 or 0.0; ``targets`` is empty) or ``"hole_area"`` (m², ≥ 0).
-    ``targets`` are resolved names (valve, pump link or hole names) in network file order.
+    deg), ``"power_loss"`` (1.0 or 0.0; ``targets`` is empty), ``"hole_area"`` (m², ≥ 0),
+    ``"crane_target"`` (body x, m) or ``"crane_brake"`` (1.0 released, 0.0 applied).
+    ``targets`` are resolved names (valve, pump link, hole or rail crane names) in file order.
     """
 
     at: float
@@ -977,6 +996,7 @@ _SELECTORS: dict[str, tuple[str, ...]] = {
     "pump": ("pumps",),
     "hole": ("holes",),
     "tank": ("tanks",),
+    "crane": ("cranes",),
 }
 _GROUPED = ("tank_valves", "flooding_valves", "pumps", "tanks")
 _ROLE = {"tank_valves": "tank", "flooding_valves": "flooding", "crossover_valves": "crossover"}
@@ -986,6 +1006,8 @@ _KIND_OF_SET = {
     "pump_speed": "pump",
     "pump_failed": "pump",
     "hole_area": "hole",
+    "crane_target": "crane",
+    "crane_brake": "crane",
 }
 
 # Specificity of a target: an exact name beats a group selector, which beats a role selector
@@ -1005,6 +1027,7 @@ class _Resolver:
             "pump": [p.name for p in network.pumps] if network else [],
             "hole": [h.name for h in holes],
             "tank": [t.name for t in dock.tanks],
+            "crane": [p.name for p in dock.lightship.point_masses if p.rail is not None],
         }
         self.groups = {g.name: g for g in dock.pump_groups}
         # other things a name might be, for "is a pipe, not a valve" messages
@@ -1060,6 +1083,8 @@ class _Resolver:
             reason = f'"{text}": dock {self.dock.name} has no [network]'
         elif kind == "hole" and not self.names["hole"]:
             reason = f'"{text}": the scenario has no [[hole]]'
+        elif kind == "crane" and not self.names["crane"]:
+            reason = f'"{text}": dock {self.dock.name} has no point mass with a rail'
         else:
             reason = f'"{text}" is not a {kind}'
         raise UnitError(f"{reason}{closest(text, self.candidates(kind))}; {self.expectation(kind)}")
@@ -1593,6 +1618,8 @@ def _action(record: Record, phase: Record, resolver: _Resolver) -> Action:
         except UnitError as error:
             raise record.error("targets", str(error)) from None
     value = record["value"]
+    if kind == "crane_brake":
+        value = value == "released"
     number = (1.0 if value else 0.0) if isinstance(value, bool) else float(value)
     return Action(record["at"], kind, targets, number)
 

@@ -492,3 +492,94 @@ TEST(Simulation, VesselRestingOnBlocksCarriesItsWeight) {
 
 }  // namespace
 }  // namespace floatdock::simulation
+
+namespace floatdock::simulation {
+namespace {
+
+// The small dock with two rail cranes on its wall tops (20 t each), one driven, one free.
+CoupledModel dock_with_cranes() {
+  CoupledModel m = small_dock();
+  RailCrane a;
+  a.name = "port";
+  a.mass = 2.0e4;
+  a.p_DC_D = Eigen::Vector3d(20.0, 9.0, 14.0);
+  a.x_min = 3.0;
+  a.x_max = 57.0;
+  RailCrane b = a;
+  b.name = "starboard";
+  b.p_DC_D = Eigen::Vector3d(40.0, -9.0, 14.0);
+  m.cranes = {a, b};
+  return m;
+}
+
+// 8. Rail cranes: the iteration matrix (now with the cranes' columns and rows, the dock's ν̇
+// coupling of a free crane and the u̇ terms in the dock's rows) against central differences,
+// mid-travel and mid-roll on a trimmed, moving dock (2e-4 as test 1), and an allocation-free
+// residual with the cranes.
+TEST(CoupledSystem, RailCranesIterationMatrixAndNoAllocation) {
+  SimulationOptions options;
+  options.output_interval = 5.0;
+  Simulation sim(dock_with_cranes(), options);
+  const Eigen::Quaterniond q = core::quaternion_from_heel_trim_yaw({0.004, 0.01, 0.0});
+  sim.start(0.0, Eigen::Vector3d(0.0, 0.0, -4.0), q, volumes_for(0.8, 0.6),
+            Eigen::Vector3d(0.0, 0.0, 0.0));
+  sim.set_crane_target(0, 50.0);
+  sim.set_crane_brake(1, true);
+  const RunResult r = sim.run_until(8.0);
+  ASSERT_EQ(r.status, SimulationStatus::kRunning) << r.message;
+  const SavedState s = sim.save();
+  const CoupledLayout& layout = sim.system().layout();
+  ASSERT_EQ(layout.crane_count, 2);
+  EXPECT_GT(s.y[layout.cranes + 1], 0.1);               // the driven crane travels
+  EXPECT_GT(std::abs(s.y[layout.cranes + 3]), 0.01);    // the free one rolls
+  CoupledSystem& system = sim.system();
+  const int n = system.size();
+  const double cj = 3.0;
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n);
+  ASSERT_EQ(system.dense_jacobian(8.0, cj, s.y, s.yp, J), 0);
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd rp(n), rm(n);
+  for (int c = 0; c < n; ++c) {
+    const double h = 1e-6 * std::max(1.0, std::abs(s.y[c]));
+    Eigen::VectorXd y = s.y, yp = s.yp;
+    y[c] += h;
+    system.residual(8.0, y, yp, rp);
+    y[c] -= 2 * h;
+    system.residual(8.0, y, yp, rm);
+    D.col(c) = (rp - rm) / (2 * h);
+    y = s.y;
+    yp[c] += h;
+    system.residual(8.0, y, yp, rp);
+    yp[c] -= 2 * h;
+    system.residual(8.0, y, yp, rm);
+    D.col(c) += cj * (rp - rm) / (2 * h);
+  }
+  double worst = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double scale = std::max(D.row(i).cwiseAbs().maxCoeff(), 1e-300);
+    worst = std::max(worst, (J.row(i) - D.row(i)).cwiseAbs().maxCoeff() / scale);
+  }
+  std::printf("rail cranes: iteration matrix vs central differences %.2e\n", worst);
+  EXPECT_LT(worst, 2e-4);
+  // The consistent derivative solves F(y, y') = 0 for y' (the coupled ν̇, u̇ block).
+  Eigen::VectorXd yp(n), res(n);
+  system.consistent_derivative(s.y, yp);
+  ASSERT_EQ(system.residual(8.0, s.y, yp, res), 0);
+  EXPECT_LT(res.segment(7, 6).cwiseAbs().maxCoeff(), 1e-6 * 1.2e6);
+  EXPECT_LT(res.tail(4).cwiseAbs().maxCoeff(), 1e-9);
+  if (FLOATDOCK_COUNT_ALLOCATIONS) {
+    Eigen::VectorXd y = s.y;
+    system.residual(8.0, y, s.yp, res);  // warm
+    g_allocations = 0;
+    g_counting = true;
+    for (int k = 0; k < 10; ++k) {
+      y[layout.cranes] = s.y[layout.cranes] + 1e-3 * k;
+      system.residual(8.0, y, s.yp, res);
+    }
+    g_counting = false;
+    EXPECT_EQ(g_allocations.load(), 0);
+  }
+}
+
+}  // namespace
+}  // namespace floatdock::simulation

@@ -53,6 +53,31 @@ struct VesselModel {
   std::optional<geometry::HeightMap> bottom;  ///< z_bottom(x, y) of the hull (body frame, m)
 };
 
+/// A mass that travels on a rail along the dock's body x axis: a gantry crane on a wing-wall
+/// top (PHYSICS.md §5; docs/scenarios.md, `rail`). It is not part of the dock's lightship: its
+/// position s (body x of its centre of gravity) and its speed u = ṡ along the rail are states of
+/// the DAE, and it loads the dock through the rail (coupled_system.hpp). Modes (set by
+/// `Simulation`): braked (decelerates at `acceleration` and holds), driven (travels to a target
+/// x at `travel_speed`), free (brakes released: rolls under the along-rail component of gravity
+/// in the dock's frame, against rolling resistance, stopped by the end buffers).
+struct RailCrane {
+  std::string name;                                       ///< unique name
+  double mass = 0.0;                                      ///< kg, > 0
+  /// Body position of its centre of gravity at the start (m); x within [x_min, x_max].
+  Eigen::Vector3d p_DC_D = Eigen::Vector3d::Zero();
+  double x_min = 0.0, x_max = 0.0;  ///< body x of the centre of gravity at the end buffers (m)
+  /// Rolling resistance coefficient μ_r (force / normal load) of the wheels on the rail while
+  /// rolling free; 0.002–0.005 is steel wheel on steel rail including bearings.
+  double rolling_resistance = 0.003;
+  double travel_speed = 0.5;   ///< driven travel speed (m/s, > 0)
+  double acceleration = 0.1;   ///< drive and brake acceleration / deceleration (m/s², > 0)
+  /// Natural period (s) of the crane on an end buffer (its stiffness m (2π/T)²) and the
+  /// buffer's damping ratio: hydraulic / polyurethane crane buffers stop a crane within a
+  /// stroke of a few decimetres.
+  double buffer_period = 2.0;
+  double buffer_damping_ratio = 0.5;  ///< fraction of critical damping of the buffer, [0, 2]
+};
+
 /// The dock of the coupled simulation. Plain data; `validate_coupled_model` checks it and the
 /// `CoupledSystem` constructor calls that.
 struct CoupledModel {
@@ -83,6 +108,10 @@ struct CoupledModel {
   /// The docking blocks on the pontoon deck (PHYSICS.md §4); they act between the dock and
   /// the vessel's hull bottom (VesselModel::bottom) when there is a vessel.
   contact::DockingBlocks blocks;
+  /// Cranes on rails along the dock (RailCrane); their masses are not in `dock.mass` (nor in
+  /// the girder's point masses): they are added at their current positions at every
+  /// evaluation.
+  std::vector<RailCrane> cranes;
   /// The dock girder (PHYSICS.md §9): none, or its section, lightship distribution and the
   /// coupling mode (girder_coupling.hpp). Its beam's nodes are the dock's slab stations.
   std::optional<GirderModel> girder;
@@ -111,7 +140,9 @@ struct CoupledModel {
 /// consistent: valid environment and lightship, at least one slab, decks ordered, one binding
 /// per boundary node with tank indices in range and tank nodes bound to tanks, one positive
 /// valve rate per valve, damping ratios in [0, 2], positive bands; a girder's lightship
-/// distribution and point masses adding up to the dock's lightship mass (to 1e-6).
+/// distribution and point masses adding up to the dock's lightship mass (to 1e-6); rail cranes
+/// with unique names, positive mass, speed, acceleration and buffer period, x_min < x_max with
+/// the start x between them, rolling resistance in [0, 0.5].
 void validate_coupled_model(const CoupledModel& model);
 
 }  // namespace floatdock::simulation

@@ -8,13 +8,28 @@
 /// State vector y (layout `CoupledLayout`, all SI):
 ///   [p_WDo_W (3, m); q_WD (4: w, x, y, z); ν = (v_WDo_D, w_WD_D) (6, m/s, rad/s);
 ///    V (one per tank, m³); θ (one per valve, rad); W_sea (1, m³: water taken in from the sea,
-///    net, since the start — a quadrature for the conservation check)].
+///    net, since the start — a quadrature for the conservation check); per rail crane its
+///    position s (body x of its centre of gravity, m) and speed u = ṡ along the rail (m/s)].
 /// Rows, in the same order:
 ///   kinematics  ṗ − R_WD v = 0,  q̇ − T(q) w = 0                       (Fossen 2011, eq. 2.88)
 ///   dynamics    (M(V) + A(T)) ν̇ + C(ν) ν + B ν − τ_g − τ_hs − τ_moor = 0   (PHYSICS.md §5)
 ///   tanks       V̇_j − Σ Q into tank j = 0
 ///   valves      θ̇ − r sat((θ_cmd − θ)/δ_θ) = 0   (rate-limited actuator, band δ_θ)
 ///   sea         Ẇ_sea − Σ Q out of the sea nodes = 0
+///   cranes      ṡ − u = 0 and, by mode (CraneMode):
+///               braked  u̇ + a sat(u/δ_u) = 0                    (brakes: stop at a, hold)
+///               driven  u̇ − a sat((v_d(s) − u)/δ_u) = 0,  v_d = v sat((x_cmd − s)/d),
+///                       d = v²/a (travel at v, slowing at ≤ a into the target and holding)
+///               free    u̇ + eₓ·(v̇ + ω̇ × c) − a_d − f = 0, with the driving acceleration
+///                       a_d = g eₓ·ĝ_D − eₓ·(ω × v + ω × (ω × c)) + buffers and the rolling
+///                       resistance f = −clamp(a_d + u/τ_s, ±μ_r g_n) (g_n: gravity normal
+///                       to the rail): Coulomb's law, regularised so that a crane whose a_d is
+///                       below μ_r g_n comes to rest exactly (u = 0 is an equilibrium) instead
+///                       of creeping. End buffers: a spring–damper of the crane's
+///                       buffer_period and damping ratio beyond x_min / x_max.
+///               The crane is a point mass in the dock's M at c = (s, y_c, z_c) with its
+///               weight there, and the dock's rows get m (u̇ eₓ + 2 ω × u eₓ) at c (the
+///               crane's acceleration relative to the dock): the rail carries m (g − a_C).
 /// For a held dock (BodyMotion::kFixed) the dynamics rows are ν̇ = 0 (ν stays 0).
 ///
 /// The ballast network is quasi-static (PHYSICS.md §6: steady flow at each instant). Its
@@ -73,6 +88,24 @@ struct CoupledLayout {
   int size = 0;          ///< total n
   int tank_count = 0, valve_count = 0;  ///< block sizes
   int network_size = 0;  ///< size of the network's solution x = [Q; h] (not in y)
+  int cranes = 0;        ///< per rail crane s, u (2 each, after the sea component)
+  int crane_count = 0;   ///< number of rail cranes
+};
+
+/// How a rail crane moves (CoupledSystem's crane rows).
+enum class CraneMode {
+  kBraked,  ///< brakes applied: decelerates at its acceleration and holds
+  kDriven,  ///< driven to its target x at its travel speed, then holds there
+  kFree,    ///< brakes released without drive: rolls under gravity along the rail
+};
+
+/// "braked", "driven", "free".
+const char* to_string(CraneMode mode);
+
+/// The rail cranes' commands (one entry per CoupledModel::cranes).
+struct CraneCommands {
+  std::vector<CraneMode> mode;  ///< per crane
+  Eigen::VectorXd target;       ///< driven: the target body x (m)
 };
 
 /// What ends or marks a run: the event functions of the DAE.
@@ -118,11 +151,13 @@ struct CoupledOutputs {
   Eigen::VectorXd pump_flow, pump_head, pump_speed;    ///< per pump: m³/s, m, effective n
   Eigen::VectorXd link_flow;                           ///< per network link (m³/s)
   Eigen::VectorXd line_tension;                        ///< per mooring line, fairlead (N)
+  Eigen::VectorXd crane_position;  ///< per rail crane: body x of its centre of gravity (m)
+  Eigen::VectorXd crane_velocity;  ///< per rail crane: speed along the rail, + forward (m/s)
   double gm_t = 0.0, gm_l = 0.0;                       ///< free-surface corrected (m)
   double free_surface_t = 0.0, free_surface_l = 0.0;   ///< GG_fs (m)
   double kg = 0.0;                                     ///< body z of the total CoG (m)
   double displacement = 0.0;                           ///< ρ ∇ (kg)
-  double total_mass = 0.0;                             ///< lightship + water (kg)
+  double total_mass = 0.0;                             ///< lightship + cranes + water (kg)
   double freeboard_pontoon_cl = 0.0;                   ///< pontoon deck, centreline (m)
   double freeboard_pontoon_wing = 0.0;                 ///< pontoon deck at the walls (m)
   double freeboard_top_deck = 0.0;                     ///< least over the deck (m)
@@ -228,6 +263,9 @@ class CoupledSystem : public DaeSystem {
   /// in it are overwritten at every evaluation.
   hydraulics::NetworkInputs& commands() { return commands_; }
   const hydraulics::NetworkInputs& commands() const { return commands_; }  ///< read-only
+  /// The rail cranes' modes and targets (all braked at their start positions at first).
+  CraneCommands& crane_commands() { return crane_commands_; }
+  const CraneCommands& crane_commands() const { return crane_commands_; }  ///< read-only
 
   // --- initial state ---
   /// A state at rest at the given pose, tank volumes and valve openings (rad), and the network
@@ -256,14 +294,21 @@ class CoupledSystem : public DaeSystem {
   Eigen::VectorXd girder_stations() const;
   /// Numeric factorisations of the girder's stiffness so far (0 without a girder).
   long girder_factorizations() const;
-  /// The y' consistent with y: F is linear in y' with ∂F/∂y' = diag(I₇, M + A, I, …), so
-  /// y' = −(∂F/∂y')⁻¹ F(t, y, 0) (after a discontinuity IDA restarts from it).
+  /// The y' consistent with y: F is linear in y', ∂F/∂y' = diag(I₇, M + A, I, …) except that
+  /// the rail cranes couple the dock's ν̇ and their u̇, so y' = −(∂F/∂y')⁻¹ F(t, y, 0) (after
+  /// a discontinuity IDA restarts from it).
   void consistent_derivative(const Eigen::Ref<const Eigen::VectorXd>& y,
                              Eigen::Ref<Eigen::VectorXd> yp);
   /// All ones: every component of y is differential.
   Eigen::VectorXd differential_mask() const;
   /// Absolute tolerances per component (SI units of y) times `scale`.
   Eigen::VectorXd absolute_tolerances(double scale) const;
+  /// √((n − n_c)/n), n_c the rail cranes' 2 states each: IDA's error norm is a root mean
+  /// square over all n components, so states that are idle (braked cranes: no error) would
+  /// loosen the others' error control by √(n/(n − n_c)). The simulation scales its relative
+  /// and absolute tolerances by this factor: the dock's states keep the error control they have
+  /// without cranes (and the same steps), and a moving crane's errors count like the others'.
+  double tolerance_factor() const;
 
   // --- outputs ---
   /// Evaluates the reported quantities at (y, y'); allocates into `out` on first use only.
@@ -278,6 +323,7 @@ class CoupledSystem : public DaeSystem {
   CoupledModel model_;
   CoupledLayout layout_;
   hydraulics::NetworkInputs commands_;
+  CraneCommands crane_commands_;
   std::vector<StopCondition> stops_;
   std::vector<char> tank_gives_, tank_takes_;  // discrete tank gates (see update_tank_gates)
   double capsize_heel_ = 0.2617993877991494;  // 15°
@@ -293,6 +339,10 @@ class CoupledSystem : public DaeSystem {
   void build_pattern();
   void evaluate_body_state(const Eigen::Ref<const Eigen::VectorXd>& y);
   void evaluate_tanks_only(const Eigen::Ref<const Eigen::VectorXd>& y);
+  void crane_rows(const Eigen::Ref<const Eigen::VectorXd>& y,
+                  const Eigen::Ref<const Eigen::VectorXd>& yp, Eigen::Ref<Eigen::VectorXd> r);
+  void fill_rail_masses(const Eigen::Ref<const Eigen::VectorXd>& y,
+                        const Eigen::Ref<const Eigen::VectorXd>& yp);
   void body_rows(const Eigen::Ref<const Eigen::VectorXd>& y,
                  const Eigen::Ref<const Eigen::VectorXd>& yp, Eigen::Ref<Eigen::VectorXd> r);
   void prepare_network_inputs(const Eigen::Ref<const Eigen::VectorXd>& y);

@@ -59,11 +59,25 @@ void evaluate_floating_body(const FloatingBodyModel& model,
                             const Eigen::Ref<const Eigen::VectorXd>& station_offsets,
                             FloatingBodyState& state);
 
+/// A point mass that travels along the body x axis relative to the body (a rail crane): its
+/// mass (kg), body position (m), and relative speed u and acceleration u̇ along x (m/s, m/s²).
+struct RailPointMass {
+  double mass = 0.0;                                 ///< kg
+  Eigen::Vector3d p_BC_B = Eigen::Vector3d::Zero();  ///< body position (m)
+  double speed = 0.0;                                ///< u = ṡ (m/s)
+  double acceleration = 0.0;                         ///< u̇ (m/s²)
+};
+
 /// Extra terms of a body's dynamics besides its own weight, buoyancy and damping.
 struct FloatingBodyLoads {
   /// Point masses moving with the body (the dock's tank water at its clipped centroids); may
   /// be null. Their weight acts at the centroids; their mass enters M as point masses.
   const std::vector<hydrostatics::TankState>* water = nullptr;
+  /// Point masses travelling along body x (rail cranes); may be null. Each enters M as a point
+  /// mass at its current position with its weight there, and its acceleration relative to
+  /// the body, u̇ eₓ + 2 ω × u eₓ, as the inertia force it puts on the body through the rail:
+  /// the body gets m (g − a_C) with a_C the point's full acceleration.
+  const std::vector<RailPointMass>* rail_masses = nullptr;
   /// External wrench about the body origin in body axes (N, N·m): mooring, ropes, fenders,
   /// blocks.
   Eigen::Matrix<double, 6, 1> tau_B = Eigen::Matrix<double, 6, 1>::Zero();

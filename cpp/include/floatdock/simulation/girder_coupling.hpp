@@ -11,8 +11,8 @@
 ///                   part per element, so that the resultant and its line of action are
 ///                   exact: the shear force and bending moment at every station are exact);
 ///   lightship       μ_e (−g R_zz − a_z(x_e)) per element: the distributed lightship, its weight
-///                   and its centripetal inertia; the lightship point masses (cranes)
-///                   likewise at their x;
+///                   and its centripetal inertia; the lightship point masses and the
+///                   rail cranes (at their current x) likewise;
 ///   tank water      each tank's weight and inertia spread over its length with a linear
 ///                   density that has the water's mass and x-centroid (a triangle when the
 ///                   centroid is within a sixth of the length from an end, so that it stays
@@ -116,6 +116,10 @@ struct GirderLoadState {
   Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();         ///< dock → earth
   const std::vector<hydrostatics::TankState>* water = nullptr;  ///< the tanks' water
   const contact::DockingBlocksWorkspace* blocks = nullptr;    ///< null: no blocks in contact
+  /// The rail cranes now (CoupledModel::cranes): body x (m) and mass (kg) of each, or null
+  /// without cranes. Loaded like the lightship's point masses, at their current x.
+  const Eigen::VectorXd* rail_mass_x = nullptr;
+  const Eigen::VectorXd* rail_mass = nullptr;  ///< see rail_mass_x
   dynamics::Vector6d nu = dynamics::Vector6d::Zero();         ///< ν of the dock
   dynamics::Vector6d nu_dot = dynamics::Vector6d::Zero();     ///< ν̇ of the dock
   double rho = 1025.0, g = 9.80665;                           ///< environment
@@ -128,8 +132,10 @@ class GirderSolver {
   /// Builds the beam (nodes at `stations`), validates the model against the dock's tanks and
   /// blocks (InputError naming the field): sections, lightship per element, point masses
   /// within the stations, and — for two-way coupling — every block at a station.
+  /// `rail_masses`: the number of rail cranes (their point loads follow GirderLoadState).
   GirderSolver(const GirderModel& model, const std::vector<double>& stations,
-               const hydrostatics::TankSet& tanks, const contact::DockingBlocks& blocks);
+               const hydrostatics::TankSet& tanks, const contact::DockingBlocks& blocks,
+               Eigen::Index rail_masses = 0);
 
   /// The loads at `state` (its hull evaluated at the current deflection); `relieve`: balance
   /// what they leave unbalanced by the rigid-body relief (see the file comment), else the
@@ -165,6 +171,8 @@ class GirderSolver {
   Eigen::VectorXd element_mass_;    // kg per element: lightship + tank water
   Eigen::VectorXd element_moment_;  // kg·m: its first moment about the element's middle
   Eigen::VectorXd tank_x0_, tank_x1_;  // each tank's x extent (m)
+  Eigen::VectorXd point_x_, point_m_;  // the point masses: the model's, then the rail cranes
+  Eigen::Index rail_masses_ = 0;
   Eigen::VectorXi block_station_;  // per block: its station (two-way), else −1
   Eigen::VectorXd deflection_, block_offsets_, springs_, factored_springs_, relaxed_;
   Eigen::Index slab_points_ = 0, mass_points_ = 0, block_points_ = 0;  // point-load blocks

@@ -87,6 +87,7 @@ struct SavedState {
   double time = 0.0;                 ///< s
   Eigen::VectorXd y, yp;             ///< the DAE state and its derivative
   hydraulics::NetworkInputs commands;  ///< commands and malfunctions
+  CraneCommands cranes;              ///< the rail cranes' modes and targets
   Eigen::VectorXd network;           ///< the network's solution (the next solve's start)
   Eigen::VectorXd girder;            ///< two-way girder: the deflection (the next solve's start)
   std::vector<char> tank_gives, tank_takes;  ///< the tanks' discrete gates
@@ -123,7 +124,15 @@ class Simulation {
   void set_pump_speed(int pump, double speed);           ///< ≥ 0 (1 = rated)
   void set_pump_failed(int pump, bool failed);           ///< a failed pump gives no head
   void set_valve_stuck(int valve, bool stuck, double opening);  ///< stuck at `opening`
-  void set_power_loss(bool lost);                        ///< every pump stops
+  /// Every pump stops; driven rail cranes stop on their brakes (fail-safe brakes apply when
+  /// the drive loses power), free ones roll on (their brakes have failed).
+  void set_power_loss(bool lost);
+  /// Drives rail crane `crane` to body x `target` (m, clamped to its rail) at its travel
+  /// speed; it holds there. InputError while the power is lost (the drive has none).
+  void set_crane_target(int crane, double target);
+  /// Releases (`released`: it rolls free under gravity) or applies the brakes of a rail crane
+  /// (it stops at its brake deceleration and holds; a driven travel is abandoned).
+  void set_crane_brake(int crane, bool released);
   void set_orifice_area(int orifice, double area);       ///< a hole's current area
   /// The phase's stop conditions (at most kMaxStopConditions). A controller samples at the
   /// start of the next run_until (a new phase).
