@@ -200,7 +200,16 @@ void bind_control(py::module_& m) {
       .def("check_sizes", &Controller::check_sizes, py::arg("tanks"), py::arg("valves"),
            py::arg("pumps"), "Raise unless the controller fits a model with these counts.")
       .def("sample", &Controller::sample, py::arg("sensors"),
-           "compute(sensors), then the actuator limits: what the sample loop calls.");
+           "compute(sensors), then the actuator limits: what the sample loop calls.")
+      .def_property_readonly("kind", &Controller::kind,
+                             "The law: 'modified_p', 'pi', 'trajectory', 'schedule'; "
+                             "'controller' for one scripted in Python.")
+      .def("state", &Controller::state,
+           "The internal state as numbers (the last sample, then the law's own: integrals, "
+           "the schedule's position, the trajectory's start, ...); Simulation.save keeps it. "
+           "A Python subclass's own attributes are not part of it.")
+      .def("set_state", &Controller::set_state, py::arg("state"),
+           "Restore a state from state() (of a controller of the same kind and parameters).");
 
   py::class_<ModifiedPController, Controller, std::shared_ptr<ModifiedPController>>(
       m, "ModifiedPController", "The modified P-controller of PHYSICS.md §7 (angles in rad).")

@@ -30,6 +30,7 @@ using simulation::RunResult;
 using simulation::SavedState;
 using simulation::Simulation;
 using simulation::SimulationOptions;
+using simulation::StopQuantity;
 using simulation::StopCondition;
 using simulation::StopQuantity;
 using core::degrees_from_radians;
@@ -368,35 +369,63 @@ void bind_simulation(py::module_& m) {
       .def("validate", &simulation::validate_coupled_model, "InputError unless consistent.");
 
   py::class_<SavedState>(m, "SavedState",
-                         "A complete state of a Simulation (time, DAE state and derivative, "
-                         "commands and malfunctions, the network's solution, the tanks' gates): "
-                         "restore() continues from it. Picklable, so a digital twin can keep it "
-                         "on disk.")
+                         "A complete state of a Simulation: everything that influences the "
+                         "future of the run (time, DAE state and derivative, commands and "
+                         "malfunctions, a pending command change, the tanks' gates, the stop "
+                         "conditions, the output and sample clocks, the inner solves' warm "
+                         "starts, the built-in controller's state, the monitors): restore() "
+                         "continues from it. Picklable (version 4; versions 2 and 3 still "
+                         "load, without what they lack), so a digital twin can keep it on disk.")
+      .def_readonly("version", &SavedState::version,
+                    "4; 2 or 3 when read from an older pickle (see Simulation.restore)")
       .def_readonly("time", &SavedState::time, "s")
       .def_readonly("y", &SavedState::y, "DAE state")
       .def_readonly("yp", &SavedState::yp, "its derivative")
       .def_readonly("next_sample", &SavedState::next_sample, "the controller's next sample (s)")
+      .def_readonly("samples", &SavedState::samples, "the built-in controller's samples so far")
+      .def_readonly("commands_changed", &SavedState::commands_changed,
+                    "a command change not yet applied (IDA restarts at the next run_until)")
+      .def_readonly("controller_kind", &SavedState::controller_kind,
+                    "the built-in controller's kind ('' without one)")
+      .def_readonly("controller_state", &SavedState::controller_state,
+                    "the built-in controller's state (Controller.state)")
       .def(py::pickle(
           [](const SavedState& s) {
             const auto& c = s.commands;
             std::vector<bool> gives(s.tank_gives.begin(), s.tank_gives.end());
             std::vector<bool> takes(s.tank_takes.begin(), s.tank_takes.end());
-            return py::make_tuple(
-                3, s.time, s.y, s.yp, s.network, gives, takes, static_cast<int>(s.status),
-                s.next_output,
+            py::list stops;
+            for (const auto& stop : s.stop_conditions) {
+              stops.append(py::make_tuple(static_cast<int>(stop.quantity), stop.value));
+            }
+            // A state read from a version-3 pickle (or 2) stays one: it lacks version 4's parts.
+            const py::tuple v3 = py::make_tuple(
+                s.version >= 4 ? 4 : 3, s.time, s.y, s.yp, s.network, gives, takes,
+                static_cast<int>(s.status), s.next_output,
                 py::make_tuple(c.boundary_head, c.outflow_factor, c.inflow_factor,
                                c.valve_opening, c.pump_speed, c.orifice_area, c.pump_failed,
                                c.valve_stuck, c.valve_stuck_opening, c.power_loss),
                 s.girder, s.next_sample, s.sample_pending);
+            if (s.version < 4) return v3;
+            return py::tuple(v3 + py::make_tuple(s.warm_starts, s.commands_changed, stops,
+                                                 s.samples, s.controller_kind,
+                                                 s.controller_state, s.monitors, s.monitor_time,
+                                                 s.monitors_valid));
           },
           [](const py::tuple& t) {
-            // Version 3 adds the controller's next sample time and pending flag to version 2.
-            const bool v2 = t.size() == 11 && t[0].cast<int>() == 2;
-            const bool v3 = t.size() == 13 && t[0].cast<int>() == 3;
-            if (!v2 && !v3) {
-              throw InputError("SavedState: not a pickled floatdock SavedState (version 2 or 3)");
+            // Version 3 adds the controller's next sample time and pending flag to version 2;
+            // version 4 the warm starts, the pending command change, the stop conditions, the
+            // sample count, the controller's state and the monitors.
+            const int version = t.size() > 0 ? t[0].cast<int>() : 0;
+            const bool v2 = t.size() == 11 && version == 2;
+            const bool v3 = t.size() == 13 && version == 3;
+            const bool v4 = t.size() == 22 && version == 4;
+            if (!v2 && !v3 && !v4) {
+              throw InputError(
+                  "SavedState: not a pickled floatdock SavedState (version 2, 3 or 4)");
             }
             SavedState s;
+            s.version = version;
             s.time = t[1].cast<double>();
             s.y = t[2].cast<Eigen::VectorXd>();
             s.yp = t[3].cast<Eigen::VectorXd>();
@@ -418,9 +447,29 @@ void bind_simulation(py::module_& m) {
             in.valve_stuck_opening = c[8].cast<Eigen::VectorXd>();
             in.power_loss = c[9].cast<bool>();
             s.girder = t[10].cast<Eigen::VectorXd>();
-            if (v3) {
+            if (v3 || v4) {
               s.next_sample = t[11].cast<double>();
               s.sample_pending = t[12].cast<bool>();
+            }
+            if (v4) {
+              s.warm_starts = t[13].cast<Eigen::VectorXd>();
+              s.commands_changed = t[14].cast<bool>();
+              for (const auto& item : t[15].cast<py::list>()) {
+                const auto stop = item.cast<py::tuple>();
+                const int quantity = stop[0].cast<int>();
+                if (quantity < 0 || quantity > static_cast<int>(StopQuantity::kBlockLoadFraction)) {
+                  throw InputError("SavedState: stop condition quantity " +
+                                   std::to_string(quantity) + " unknown");
+                }
+                s.stop_conditions.push_back(
+                    {static_cast<StopQuantity>(quantity), stop[1].cast<double>()});
+              }
+              s.samples = t[16].cast<long>();
+              s.controller_kind = t[17].cast<std::string>();
+              s.controller_state = t[18].cast<std::vector<double>>();
+              s.monitors = t[19].cast<Eigen::VectorXd>();
+              s.monitor_time = t[20].cast<double>();
+              s.monitors_valid = t[21].cast<bool>();
             }
             return s;
           }));
@@ -608,8 +657,30 @@ void bind_simulation(py::module_& m) {
       .def(
           "current_outputs", [](Simulation& s) { return outputs_dict(s.current_outputs()); },
           "The outputs (sensors) now, as a dict (angles in deg).")
-      .def("save", &Simulation::save, "Everything needed to continue from now.")
-      .def("restore", &Simulation::restore, py::arg("saved"), "Continue from a saved state.")
+      .def(
+          "save",
+          [](Simulation& s, bool restart) {
+            SavedState saved = s.save();
+            if (restart) s.restart();
+            return saved;
+          },
+          py::arg("restart") = false,
+          "Everything that influences the future of the run (SavedState).\n\n"
+          "Restoring it (here or in a new simulation of the same scenario) restarts IDA at the "
+          "saved time. The continuing run restarts there too when commands change then (set "
+          "before or after save, or by the built-in controller's sample due then): the two "
+          "continuations are then bit-identical. Saved anywhere else they agree within the "
+          "integrator's tolerance, unless restart=True: this run then restarts IDA now, as "
+          "the restored one will, and the two are bit-identical (at the cost of one restart).")
+      .def("restore", &Simulation::restore, py::arg("saved"),
+           "Continue from a saved state (of a simulation of the same scenario).\n\n"
+           "A built-in controller of the same kind and parameters must be set first when the "
+           "state was saved with one (its state is restored). The record keeps the outputs and "
+           "events up to the saved time and drops later ones (restoring an own earlier state "
+           "rewinds it); the continuation appends. A version-2 or 3 pickle restores without "
+           "the warm starts, the stop conditions and the controller's state (this "
+           "simulation's are kept): the continuation then agrees within the integrator's "
+           "tolerance only.")
       .def("record", &record_dict, "The recorded outputs as arrays, time first.")
       .def(
           "events",

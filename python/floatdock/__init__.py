@@ -81,7 +81,7 @@ from floatdock._core import __version__ as _core_version
 from floatdock.epanet_inp import read_epanet_inp
 from floatdock.io import load_dock, load_model, load_vessel
 from floatdock.io.scenario import Scenario, load_scenario
-from floatdock.simulation import build_simulation, run_scenario, simulate
+from floatdock.simulation import build_simulation, restore_simulation, run_scenario, simulate
 from floatdock.stability import GzCurve, curves_of_form, gz_curve
 
 __version__: str = _core_version
@@ -178,6 +178,7 @@ __all__ = [
     "read_epanet_inp",
     "rectangle_rotation_coefficient",
     "rectangle_translation_coefficient",
+    "restore_simulation",
     "rigid_body_mass_matrix",
     "rotation_from_heel_trim_yaw",
     "run_scenario",

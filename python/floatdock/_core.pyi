@@ -2105,21 +2105,46 @@ class CoupledModel:
         ...
 class SavedState:
     """
-    A complete state of a Simulation (time, DAE state and derivative, commands and malfunctions, the network's solution, the tanks' gates): restore() continues from it. Picklable, so a digital twin can keep it on disk.
+    A complete state of a Simulation: everything that influences the future of the run (time, DAE state and derivative, commands and malfunctions, a pending command change, the tanks' gates, the stop conditions, the output and sample clocks, the inner solves' warm starts, the built-in controller's state, the monitors): restore() continues from it. Picklable (version 4; versions 2 and 3 still load, without what they lack), so a digital twin can keep it on disk.
     """
-    def __getstate__(self) -> tuple[int, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[bool], list[bool], int, float, tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list[bool], list[bool], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], bool], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], float, bool]:
+    def __getstate__(self) -> tuple:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
+    @property
+    def commands_changed(self) -> bool:
+        """
+        a command change not yet applied (IDA restarts at the next run_until)
+        """
+    @property
+    def controller_kind(self) -> str:
+        """
+        the built-in controller's kind ('' without one)
+        """
+    @property
+    def controller_state(self) -> list[float]:
+        """
+        the built-in controller's state (Controller.state)
+        """
     @property
     def next_sample(self) -> float:
         """
         the controller's next sample (s)
         """
     @property
+    def samples(self) -> int:
+        """
+        the built-in controller's samples so far
+        """
+    @property
     def time(self) -> float:
         """
         s
+        """
+    @property
+    def version(self) -> int:
+        """
+        4; 2 or 3 when read from an older pickle (see Simulation.restore)
         """
     @property
     def y(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2175,15 +2200,19 @@ class Simulation:
         """
     def restore(self, saved: SavedState) -> None:
         """
-        Continue from a saved state.
+        Continue from a saved state (of a simulation of the same scenario).
+        
+        A built-in controller of the same kind and parameters must be set first when the state was saved with one (its state is restored). The record keeps the outputs and events up to the saved time and drops later ones (restoring an own earlier state rewinds it); the continuation appends. A version-2 or 3 pickle restores without the warm starts, the stop conditions and the controller's state (this simulation's are kept): the continuation then agrees within the integrator's tolerance only.
         """
     def run_until(self, t_end: typing.SupportsFloat | typing.SupportsIndex, record_end: bool = True) -> dict:
         """
         Integrate to t_end (s), recording every output time on the way (and t_end when record_end); dict(status, time, message, stop_index).
         """
-    def save(self) -> SavedState:
+    def save(self, restart: bool = False) -> SavedState:
         """
-        Everything needed to continue from now.
+        Everything that influences the future of the run (SavedState).
+        
+        Restoring it (here or in a new simulation of the same scenario) restarts IDA at the saved time. The continuing run restarts there too when commands change then (set before or after save, or by the built-in controller's sample due then): the two continuations are then bit-identical. Saved anywhere else they agree within the integrator's tolerance, unless restart=True: this run then restarts IDA now, as the restored one will, and the two are bit-identical (at the cost of one restart).
         """
     def set_controller(self, controller: typing.Any) -> None:
         """
@@ -2522,6 +2551,19 @@ class Controller:
     def sample(self, sensors: ControllerSensors) -> ControllerCommands:
         """
         compute(sensors), then the actuator limits: what the sample loop calls.
+        """
+    def set_state(self, state: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        """
+        Restore a state from state() (of a controller of the same kind and parameters).
+        """
+    def state(self) -> list[float]:
+        """
+        The internal state as numbers (the last sample, then the law's own: integrals, the schedule's position, the trajectory's start, ...); Simulation.save keeps it. A Python subclass's own attributes are not part of it.
+        """
+    @property
+    def kind(self) -> str:
+        """
+        The law: 'modified_p', 'pi', 'trajectory', 'schedule'; 'controller' for one scripted in Python.
         """
     @property
     def sample_time(self) -> float:

@@ -620,6 +620,34 @@ def build_simulation(
     return sim, assembly, pose
 
 
+def restore_simulation(
+    scenario: Scenario, saved: _core.SavedState, controller: Any = None
+) -> tuple[_core.Simulation, DockAssembly]:
+    """A new simulation of ``scenario`` continued from ``saved`` (``Simulation.save``).
+
+    The digital twin's restart: the engine simulation of the scenario (build_simulation) with
+    its built-in controller — ``controller`` or else the scenario's ``[control]`` one, bound to
+    it — set before ``restore``, which then restores the controller's state too. Continued
+    with the same commands and phases, it repeats the saved run bit for bit from a save taken
+    where that run restarted IDA (docs/simulation.md, "Saving and restoring"). A controller
+    scripted in Python keeps its state in Python: call it as before (it is not set here). The
+    step API holds no other Python-side state: phases and actions are the caller's.
+    """
+    sim, assembly, _ = build_simulation(scenario)
+    if controller is None and scenario.control is not None:
+        from floatdock.control import controller_from_settings
+
+        controller = controller_from_settings(scenario.control)
+    engine = controller if isinstance(controller, BUILT_IN_ENGINES) else None
+    if engine is None and controller is not None and hasattr(controller, "engine"):
+        controller.bind(sim, assembly)
+        engine = controller.engine
+    if engine is not None:
+        sim.set_controller(engine)
+    sim.restore(saved)
+    return sim, assembly
+
+
 def add_vessel(scenario: Scenario, assembly: DockAssembly, pose: InitialPose) -> None:
     """Put the scenario's vessel into the dock's model.
 
@@ -886,6 +914,7 @@ __all__ = [
     "level_volumes",
     "lightship_properties",
     "origin_height",
+    "restore_simulation",
     "run_scenario",
     "simulate",
 ]

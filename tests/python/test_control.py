@@ -406,6 +406,5 @@ def test_saved_state_keeps_the_sample_clock() -> None:
     sim, _, _, _, _ = fd.run_scenario(scenario)
     saved = pickle.loads(pickle.dumps(sim.save()))
     assert (saved.time, saved.next_sample) == (25.0, 30.0)  # samples every 10 s
-    fresh, _, _ = fd.build_simulation(scenario)
-    fresh.restore(saved)
+    fresh, _ = fd.restore_simulation(scenario, saved)  # with the scenario's controller set
     assert fresh.save().next_sample == 30.0

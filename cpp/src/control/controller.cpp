@@ -73,6 +73,45 @@ void Controller::reset() { sampled_ = false; }
 
 void Controller::check_sizes(std::size_t, std::size_t, std::size_t) const {}
 
+std::vector<double> Controller::state() const {
+  std::vector<double> out{sampled_ ? 1.0 : 0.0, last_sample_};
+  append_state(out);
+  return out;
+}
+
+void Controller::set_state(const std::vector<double>& state) {
+  require_state(state, 0, 2, kind());
+  const std::vector<double> before = this->state();  // kept when `state` is refused
+  std::size_t end = 0;
+  try {
+    end = read_state(state, 2);
+  } catch (...) {
+    read_state(before, 2);
+    throw;
+  }
+  if (end != state.size()) {
+    read_state(before, 2);
+    throw InputError(std::string(kind()) + " controller state: " + std::to_string(state.size()) +
+                     " numbers; expected " + std::to_string(end) +
+                     " (a state saved with the same controller)");
+  }
+  sampled_ = state[0] != 0.0;
+  last_sample_ = state[1];
+}
+
+void Controller::append_state(std::vector<double>&) const {}
+
+std::size_t Controller::read_state(const std::vector<double>&, std::size_t at) { return at; }
+
+void Controller::require_state(const std::vector<double>& in, std::size_t at, std::size_t count,
+                               const char* what) {
+  if (in.size() < at + count) {
+    throw InputError(std::string(what) + " controller state: " + std::to_string(in.size()) +
+                     " numbers; expected at least " + std::to_string(at + count) +
+                     " (a state saved with the same controller)");
+  }
+}
+
 ControllerCommands Controller::sample(const ControllerSensors& s) {
   ControllerCommands c = compute(s);
   const double dt = sampled_ ? std::max(s.time - last_sample_, 0.0) : sample_time_;

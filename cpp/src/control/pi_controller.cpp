@@ -27,6 +27,28 @@ void PIController::reset() {
   started_ = false;
 }
 
+// State: started, last time, last mode, the number of integrals, the integrals.
+void PIController::append_state(std::vector<double>& out) const {
+  out.push_back(started_ ? 1.0 : 0.0);
+  out.push_back(last_time_);
+  out.push_back(static_cast<double>(last_mode_));
+  out.push_back(static_cast<double>(integral_.size()));
+  out.insert(out.end(), integral_.begin(), integral_.end());
+}
+
+std::size_t PIController::read_state(const std::vector<double>& in, std::size_t at) {
+  require_state(in, at, 4, kind());
+  if (!(in[at + 3] >= 0.0)) throw InputError("PI controller state: a negative integral count");
+  const auto count = static_cast<std::size_t>(in[at + 3]);
+  require_state(in, at + 4, count, kind());
+  started_ = in[at] != 0.0;
+  last_time_ = in[at + 1];
+  last_mode_ = static_cast<BallastMode>(static_cast<int>(in[at + 2]));
+  integral_.assign(in.begin() + static_cast<std::ptrdiff_t>(at + 4),
+                   in.begin() + static_cast<std::ptrdiff_t>(at + 4 + count));
+  return at + 4 + count;
+}
+
 void PIController::check_sizes(std::size_t tanks, std::size_t valves, std::size_t pumps) const {
   check_model_sizes(p_, tanks, valves, pumps, "PI controller");
 }

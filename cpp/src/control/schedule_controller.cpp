@@ -102,6 +102,34 @@ void ScheduleController::reset() {
   pending_valve_.assign(valve_count_, std::numeric_limits<double>::quiet_NaN());
 }
 
+// State: started, the next step, t0, the last firing, then each step's firing time and each
+// valve's pending target (their counts are the controller's own).
+void ScheduleController::append_state(std::vector<double>& out) const {
+  out.insert(out.end(), {started_ ? 1.0 : 0.0, static_cast<double>(next_), t0_, last_fired_});
+  out.insert(out.end(), fired_.begin(), fired_.end());
+  out.insert(out.end(), pending_valve_.begin(), pending_valve_.end());
+}
+
+std::size_t ScheduleController::read_state(const std::vector<double>& in, std::size_t at) {
+  const std::size_t n = 4 + fired_.size() + pending_valve_.size();
+  require_state(in, at, n, kind());
+  const auto next = static_cast<std::size_t>(in[at + 1]);
+  if (next > steps_.size()) {
+    throw InputError("schedule controller state: " + std::to_string(next) +
+                     " steps done; the schedule has " + std::to_string(steps_.size()));
+  }
+  started_ = in[at] != 0.0;
+  next_ = next;
+  t0_ = in[at + 2];
+  last_fired_ = in[at + 3];
+  auto from = in.begin() + static_cast<std::ptrdiff_t>(at + 4);
+  std::copy(from, from + static_cast<std::ptrdiff_t>(fired_.size()), fired_.begin());
+  from += static_cast<std::ptrdiff_t>(fired_.size());
+  std::copy(from, from + static_cast<std::ptrdiff_t>(pending_valve_.size()),
+            pending_valve_.begin());
+  return at + n;
+}
+
 void ScheduleController::check_sizes(std::size_t tanks, std::size_t valves,
                                      std::size_t pumps) const {
   if (valves != valve_count_ || pumps != pump_count_) {

@@ -50,6 +50,24 @@ void TrajectoryController::reset() {
   direction_ = BallastMode::kAuto;
 }
 
+// State: started, t0, the start draught, last time, the integral, the ceiling, the direction.
+void TrajectoryController::append_state(std::vector<double>& out) const {
+  out.insert(out.end(), {started_ ? 1.0 : 0.0, t0_, draft0_, last_time_, integral_, ceiling_,
+                         static_cast<double>(direction_)});
+}
+
+std::size_t TrajectoryController::read_state(const std::vector<double>& in, std::size_t at) {
+  require_state(in, at, 7, kind());
+  started_ = in[at] != 0.0;
+  t0_ = in[at + 1];
+  draft0_ = in[at + 2];
+  last_time_ = in[at + 3];
+  integral_ = in[at + 4];
+  ceiling_ = in[at + 5];
+  direction_ = static_cast<BallastMode>(static_cast<int>(in[at + 6]));
+  return at + 7;
+}
+
 void TrajectoryController::check_sizes(std::size_t tanks, std::size_t valves,
                                        std::size_t pumps) const {
   check_model_sizes(p_.levelling, tanks, valves, pumps, "trajectory controller");

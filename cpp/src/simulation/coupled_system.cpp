@@ -236,6 +236,51 @@ void CoupledSystem::set_girder_state(const Eigen::Ref<const Eigen::VectorXd>& w)
   ws_->girder_base = ws_->girder->deflection();
 }
 
+Eigen::VectorXd CoupledSystem::warm_starts() const {
+  const Workspace& w = *ws_;
+  const Eigen::Index net = layout_.network_size;
+  const Eigen::Index nodes = two_way() ? w.girder->deflection().size() : 0;
+  const auto lines = static_cast<Eigen::Index>(model_.mooring.lines.size());
+  Eigen::VectorXd x(net + 2 * nodes + 3 * lines);
+  x.head(net) = w.net_x;
+  if (nodes > 0) {
+    x.segment(net, nodes) = w.girder->deflection();
+    x.segment(net + nodes, nodes) = w.girder->tangent_springs();
+  }
+  for (Eigen::Index i = 0; i < lines; ++i) {
+    const mooring::CatenarySolution& s = w.mooring.solutions[static_cast<std::size_t>(i)];
+    x.segment<3>(net + 2 * nodes + 3 * i) << (s.converged() ? 1.0 : 0.0), s.fairlead_h,
+        s.fairlead_v;
+  }
+  return x;
+}
+
+void CoupledSystem::set_warm_starts(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  Workspace& w = *ws_;
+  const Eigen::Index net = layout_.network_size;
+  const Eigen::Index nodes = two_way() ? w.girder->deflection().size() : 0;
+  const auto lines = static_cast<Eigen::Index>(model_.mooring.lines.size());
+  const Eigen::Index expected = net + 2 * nodes + 3 * lines;
+  if (x.size() != expected || !x.allFinite()) {
+    throw InputError("warm starts: " + std::to_string(x.size()) + " values; expected " +
+                     std::to_string(expected) + " finite values (network " +
+                     std::to_string(net) + ", girder 2 × " + std::to_string(nodes) +
+                     ", mooring 3 × " + std::to_string(lines) + ": a state of the same model)");
+  }
+  w.net_x = x.head(net);
+  if (nodes > 0) {
+    w.girder->set_tangent_springs(x.segment(net + nodes, nodes));
+    w.girder->set_deflection(x.segment(net, nodes));
+  }
+  for (Eigen::Index i = 0; i < lines; ++i) {
+    mooring::CatenarySolution& s = w.mooring.solutions[static_cast<std::size_t>(i)];
+    const Eigen::Index o = net + 2 * nodes + 3 * i;
+    s.status = x[o] != 0.0 ? mooring::CatenaryStatus::kConverged : mooring::CatenaryStatus::kNoSolution;
+    s.fairlead_h = x[o + 1];
+    s.fairlead_v = x[o + 2];
+  }
+}
+
 Eigen::VectorXd CoupledSystem::girder_stations() const {
   return ws_->girder ? ws_->girder->stations() : Eigen::VectorXd();
 }

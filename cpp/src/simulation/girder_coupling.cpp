@@ -330,6 +330,18 @@ void GirderSolver::update_tangent(const GirderLoadState& s) {
   }
 }
 
+void GirderSolver::set_tangent_springs(const Eigen::Ref<const Eigen::VectorXd>& springs) {
+  if (springs.size() != factored_springs_.size() || !springs.allFinite()) {
+    throw InputError("girder tangent springs: " + std::to_string(springs.size()) +
+                     " values; expected one finite value per station (" +
+                     std::to_string(factored_springs_.size()) + ")");
+  }
+  if (springs == factored_springs_) return;
+  // The same matrix as when it was factorised: the same factor, bit for bit.
+  solver_.set_node_springs(springs);
+  factored_springs_ = springs;
+}
+
 double GirderSolver::solve(double relaxation) {
   solver_.solve(loads_, workspace_);
   const Eigen::VectorXd& w = workspace_.result().deflection;

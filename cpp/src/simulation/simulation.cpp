@@ -200,6 +200,13 @@ void Simulation::set_orifice_area(int orifice, double area) {
 void Simulation::set_stop_conditions(std::vector<StopCondition> conditions) {
   system_->set_stop_conditions(std::move(conditions));
   sample_pending_ = true;  // a new phase
+  // A new phase is a restart of IDA (new event functions; after a stop at a root, IDA's own
+  // steps are already past it): so that a run saved at a phase start and restored repeats the
+  // continuing one bit for bit.
+  const bool terminal = status_ == SimulationStatus::kDockSank ||
+                        status_ == SimulationStatus::kCapsized ||
+                        status_ == SimulationStatus::kSolverFailure;
+  if (started_ && !terminal) restart();
 }
 
 void Simulation::set_controller(std::shared_ptr<control::Controller> controller) {
@@ -492,13 +499,29 @@ SavedState Simulation::save() const {
   s.commands = system_->commands();
   s.network = system_->network_state();
   s.girder = system_->girder_state();
+  s.warm_starts = system_->warm_starts();
   s.tank_gives = system_->tank_gives();
   s.tank_takes = system_->tank_takes();
   s.status = status_;
+  s.commands_changed = dirty_;
+  s.stop_conditions = system_->stop_conditions();
   s.next_output = next_output_;
   s.next_sample = next_sample_;
   s.sample_pending = sample_pending_;
+  s.samples = samples_;
+  if (controller_) {
+    s.controller_kind = controller_->kind();
+    s.controller_state = controller_->state();
+  }
+  if (monitor_valid_) s.monitors = monitor_previous_;
+  s.monitor_time = monitor_time_;
+  s.monitors_valid = monitor_valid_;
   return s;
+}
+
+void Simulation::restart() {
+  require_started("restart");
+  integrator_->reinitialize(integrator_->t(), y_, yp_);
 }
 
 void Simulation::restore(const SavedState& saved) {
@@ -508,10 +531,42 @@ void Simulation::restore(const SavedState& saved) {
                      " (a state of the same model)");
   }
   hydraulics::check_inputs(system_->model().network, saved.commands);
+  const bool complete = saved.version >= 4;
+  if (complete) {
+    // Everything that can fail first, so that a refused state changes nothing.
+    const Eigen::Index warm = system_->warm_starts().size();
+    if (saved.warm_starts.size() != warm || !saved.warm_starts.allFinite()) {
+      throw InputError("restore: the saved state has " + std::to_string(saved.warm_starts.size()) +
+                       " warm-start values; expected " + std::to_string(warm) +
+                       " finite ones (a state of the same model)");
+    }
+    if (!saved.controller_kind.empty()) {
+      if (!controller_) {
+        throw InputError("restore: the state was saved with a built-in " + saved.controller_kind +
+                         " controller; set the same controller (set_controller) before restore");
+      }
+      if (saved.controller_kind != controller_->kind()) {
+        throw InputError("restore: the state was saved with a " + saved.controller_kind +
+                         " controller; this simulation's is a " + controller_->kind() +
+                         " controller (expected the same one)");
+      }
+    }
+    if (saved.monitors_valid && saved.monitors.size() != system_->num_monitors()) {
+      throw InputError("restore: the saved state has " + std::to_string(saved.monitors.size()) +
+                       " monitored functions; expected " + std::to_string(system_->num_monitors()));
+    }
+    if (!saved.controller_kind.empty()) {
+      controller_->set_state(saved.controller_state);  // InputError (unchanged) on a misfit
+    } else if (controller_) {
+      controller_->reset();  // saved without one: this one starts afresh
+    }
+    system_->set_stop_conditions(saved.stop_conditions);
+  }
   system_->commands() = saved.commands;
   system_->set_tank_gates(saved.tank_gives, saved.tank_takes);
   system_->set_network_state(saved.network);
   system_->set_girder_state(saved.girder);
+  if (complete) system_->set_warm_starts(saved.warm_starts);
   y_ = saved.y;
   yp_ = saved.yp;
   if (!started_) {
@@ -525,7 +580,22 @@ void Simulation::restore(const SavedState& saved) {
   next_output_ = saved.next_output;
   next_sample_ = saved.next_sample;
   sample_pending_ = saved.sample_pending;
-  dirty_ = false;
+  dirty_ = complete && saved.commands_changed;
+  if (complete) {
+    samples_ = saved.samples;
+    monitor_valid_ = saved.monitors_valid;
+    monitor_time_ = saved.monitor_time;
+    if (monitor_valid_) monitor_previous_ = saved.monitors;
+  } else {
+    monitor_valid_ = false;
+  }
+  // The record: up to the saved time (a rewind keeps its own history), then the continuation.
+  const auto later = std::upper_bound(times_.begin(), times_.end(), saved.time);
+  outputs_.resize(static_cast<std::size_t>(later - times_.begin()));
+  times_.erase(later, times_.end());
+  events_.erase(std::remove_if(events_.begin(), events_.end(),
+                               [&](const SimulationEvent& e) { return e.time > saved.time; }),
+                events_.end());
 }
 
 IdaStatistics Simulation::statistics() const { return integrator_->statistics(); }

@@ -132,6 +132,25 @@ TEST(PI, IntegralResetsWhenTheAutomaticModeChanges) {
   EXPECT_TRUE(c.integrals().empty());
 }
 
+// Simulation::save keeps the controller's state: a copy restored into a fresh controller of
+// the same parameters continues exactly as the original (the same numbers, bit for bit).
+TEST(PI, ARestoredStateContinuesExactly) {
+  fc::PIController a(params(1.0), 100.0), b(params(1.0), 100.0);
+  a.sample(corners(0.0, kTrim));
+  a.sample(corners(10.0, kTrim));
+  b.set_state(a.state());
+  EXPECT_EQ(b.state(), a.state());
+  for (double t : {20.0, 30.0}) {
+    const auto ca = a.sample(corners(t, -kTrim)), cb = b.sample(corners(t, -kTrim));
+    EXPECT_EQ(ca.valve_opening, cb.valve_opening);
+  }
+  EXPECT_EQ(a.integrals(), b.integrals());
+  fc::PIController fresh(params(1.0), 100.0);
+  fresh.sample(corners(20.0, -kTrim));  // without the state: P alone, not the same commands
+  EXPECT_NE(fresh.integrals(), a.integrals());
+  EXPECT_THROW(b.set_state({1.0, 0.0}), floatdock::InputError);  // too short for a PI state
+}
+
 TEST(PI, RejectsAnInvalidIntegralTime) {
   EXPECT_THROW(fc::PIController(params(1.0), 0.0), InputError);
   EXPECT_THROW(fc::PIController(params(1.0), std::nan("")), InputError);

@@ -328,6 +328,40 @@ TEST(Simulation, SaveRestoreReproducesTheContinuation) {
   EXPECT_EQ(a.outputs().back().tank_volume, b.outputs().back().tank_volume);
 }
 
+// 5b. Saved at a command change (where the continuing run restarts IDA too) and restored into
+// a fresh simulation: the continuation repeats the uninterrupted run's bit for bit.
+TEST(Simulation, SavedAtACommandChangeRepeatsTheRunBitForBit) {
+  SimulationOptions options;
+  options.output_interval = 10.0;
+  auto start = [&](Simulation& sim) {
+    sim.set_pump_speed(0, 1.0);
+    sim.start(0.0, Eigen::Vector3d(0.0, 0.0, -3.5), Eigen::Quaterniond::Identity(),
+              volumes_for(0.6, 0.4), Eigen::Vector3d(kPi / 2, kPi / 2, 0.0));
+  };
+  Simulation a(small_dock(), options), b(small_dock(), options);
+  start(a);
+  start(b);
+  a.run_until(300.0);
+  const SavedState saved = a.save();
+  a.set_valve_command(1, 0.0);
+  a.run_until(900.0);
+  b.run_until(100.0);
+  b.restore(saved);
+  EXPECT_EQ(b.output_times().back(), 100.0);  // its own record up to the saved time is kept
+  b.set_valve_command(1, 0.0);
+  b.run_until(900.0);
+  EXPECT_EQ(a.state(), b.state());
+  const std::size_t na = a.outputs().size(), nb = b.outputs().size(), after = 60;  // 310..900 s
+  ASSERT_GE(na, after);
+  ASSERT_GE(nb, after);
+  for (std::size_t k = 0; k < after; ++k) {
+    EXPECT_EQ(a.output_times()[na - after + k], b.output_times()[nb - after + k]);
+    EXPECT_EQ(a.outputs()[na - after + k].tank_volume, b.outputs()[nb - after + k].tank_volume);
+    EXPECT_EQ(a.outputs()[na - after + k].heel, b.outputs()[nb - after + k].heel);
+  }
+  EXPECT_EQ(b.output_times()[nb - after - 1], 100.0);
+}
+
 // 6. Bad input is an InputError with the field; a terminal run keeps its data.
 TEST(Simulation, BadInputIsAnInputError) {
   Simulation sim(small_dock(), SimulationOptions{});

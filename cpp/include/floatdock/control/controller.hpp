@@ -116,6 +116,26 @@ class Controller {
   /// previous sample; the sample time at the first).
   ControllerCommands sample(const ControllerSensors& s);
 
+  /// The internal state as numbers, for Simulation::save: the last sample's time, then the
+  /// law's own (append_state). Restored by set_state on a controller of the same kind and
+  /// parameters, the controller continues exactly as the saved one would.
+  std::vector<double> state() const;
+  /// Restores a state from state(); InputError when its length does not fit this controller.
+  void set_state(const std::vector<double>& state);
+  /// Which law ("controller" for one scripted in Python, whose own attributes are not in
+  /// state()); a saved state restores only into the same kind.
+  virtual const char* kind() const { return "controller"; }
+
+ protected:
+  /// Appends the law's own state to `out` (nothing by default).
+  virtual void append_state(std::vector<double>& out) const;
+  /// Reads the law's state from `in` at `at` on (what append_state wrote); returns the index
+  /// after it. InputError when `in` is too short.
+  virtual std::size_t read_state(const std::vector<double>& in, std::size_t at);
+  /// InputError unless `in` has `count` numbers from `at` on (for read_state).
+  static void require_state(const std::vector<double>& in, std::size_t at, std::size_t count,
+                            const char* what);
+
  private:
   double sample_time_;
   ActuatorLimits limits_;

@@ -52,6 +52,7 @@ class ModifiedPController : public Controller {
   /// from the tank→valve mapping.
   ControllerCommands compute(const ControllerSensors& s) override;
   void check_sizes(std::size_t tanks, std::size_t valves, std::size_t pumps) const override;
+  const char* kind() const override { return "modified_p"; }  ///< no state of its own
 
  private:
   ModifiedPParameters p_;

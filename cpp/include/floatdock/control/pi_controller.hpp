@@ -44,6 +44,11 @@ class PIController : public Controller {
   ControllerCommands compute(const ControllerSensors& s) override;
   void reset() override;
   void check_sizes(std::size_t tanks, std::size_t valves, std::size_t pumps) const override;
+  const char* kind() const override { return "pi"; }  ///< see Controller::kind
+
+ protected:
+  void append_state(std::vector<double>& out) const override;
+  std::size_t read_state(const std::vector<double>& in, std::size_t at) override;
 
  private:
   ModifiedPParameters p_;

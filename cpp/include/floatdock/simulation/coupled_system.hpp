@@ -252,6 +252,18 @@ class CoupledSystem : public DaeSystem {
   Eigen::VectorXd girder_state() const;
   /// Restores a saved deflection (girder_state()'s size; an empty vector is ignored).
   void set_girder_state(const Eigen::Ref<const Eigen::VectorXd>& w);
+  /// The warm starts of the inner solves beyond network_state() and girder_state(), which
+  /// with them make the next evaluations repeat bit for bit: the network's current iterate
+  /// [Q; h] (the start of the next residual's solve, which evaluate_outputs may have moved off
+  /// the accepted one); two-way girder: the current deflection and the springs of the
+  /// factorised tangent; per mooring line: converged (1/0), H and V at the fairlead (the
+  /// catenary's Newton start). The catenaries converge to ~1e-10 from any start, so their
+  /// bits depend on it.
+  Eigen::VectorXd warm_starts() const;
+  /// Restores warm_starts() (InputError unless it has this model's size and is finite).
+  void set_warm_starts(const Eigen::Ref<const Eigen::VectorXd>& x);
+  /// The stop conditions of the running phase.
+  const std::vector<StopCondition>& stop_conditions() const { return stops_; }
   /// The girder's stations (m), empty without a girder.
   Eigen::VectorXd girder_stations() const;
   /// Numeric factorisations of the girder's stiffness so far (0 without a girder).

@@ -152,6 +152,11 @@ class GirderSolver {
   void outputs(GirderOutputs& out) const;
   /// The beam's stations (m).
   const Eigen::VectorXd& stations() const { return solver_.model().stations(); }
+  /// Two-way: the springs of the factorised tangent (zero until update_tangent first
+  /// refactorised): with the deflection, the state of the modified Newton iteration.
+  const Eigen::VectorXd& tangent_springs() const { return factored_springs_; }
+  /// Restores tangent_springs() (refactorises unless they are all zero, i.e. never set).
+  void set_tangent_springs(const Eigen::Ref<const Eigen::VectorXd>& springs);
   /// Number of numeric factorisations so far.
   std::int64_t factorization_count() const { return solver_.factorization_count(); }
   int iterations = 0;  ///< iterations of the last two-way evaluation (set by the caller)

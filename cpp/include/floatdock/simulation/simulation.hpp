@@ -82,18 +82,36 @@ struct RunResult {
   int stop_index = -1;     ///< kStopCondition: which condition
 };
 
-/// A complete saved state: restoring it continues exactly from there.
+/// A complete saved state: everything that influences the future of a run (see
+/// Simulation::save for what a restored run repeats bit for bit).
 struct SavedState {
+  /// 4: complete (from save()). 2, 3: read from an older pickle, which lacks the warm starts,
+  /// the pending command change, the stop conditions, the controller's state, the sample count
+  /// and the monitors: restore keeps this simulation's stop conditions and controller as they
+  /// are, and the restored run agrees within the integrator's tolerance only.
+  int version = 4;
   double time = 0.0;                 ///< s
   Eigen::VectorXd y, yp;             ///< the DAE state and its derivative
   hydraulics::NetworkInputs commands;  ///< commands and malfunctions
-  Eigen::VectorXd network;           ///< the network's solution (the next solve's start)
-  Eigen::VectorXd girder;            ///< two-way girder: the deflection (the next solve's start)
+  Eigen::VectorXd network;           ///< the network's accepted solution [Q; h]
+  Eigen::VectorXd girder;            ///< two-way girder: the accepted deflection
+  Eigen::VectorXd warm_starts;       ///< the inner solves' other warm starts (CoupledSystem)
   std::vector<char> tank_gives, tank_takes;  ///< the tanks' discrete gates
   SimulationStatus status = SimulationStatus::kRunning;  ///< the status then
+  bool commands_changed = false;     ///< a command change not yet applied (a restart due)
+  std::vector<StopCondition> stop_conditions;  ///< the running phase's
   double next_output = 0.0;          ///< next output time (s)
   double next_sample = 0.0;          ///< the controller's next sample time (s)
   bool sample_pending = false;       ///< a controller sample is due at the next run_until
+  long samples = 0;                  ///< the built-in controller's samples so far
+  /// The built-in controller's Controller::kind and Controller::state; empty kind: none set.
+  std::string controller_kind;
+  std::vector<double> controller_state;  ///< see controller_kind
+  /// The monitored functions at the last output and its time (informational events are
+  /// their sign changes between outputs); invalid before the first output.
+  Eigen::VectorXd monitors;
+  double monitor_time = 0.0;         ///< s
+  bool monitors_valid = false;       ///< see monitors
 };
 
 /// A running simulation (not copyable).
@@ -125,14 +143,16 @@ class Simulation {
   void set_valve_stuck(int valve, bool stuck, double opening);  ///< stuck at `opening`
   void set_power_loss(bool lost);                        ///< every pump stops
   void set_orifice_area(int orifice, double area);       ///< a hole's current area
-  /// The phase's stop conditions (at most kMaxStopConditions). A controller samples at the
-  /// start of the next run_until (a new phase).
+  /// The phase's stop conditions (at most kMaxStopConditions): a new phase. IDA restarts at
+  /// the current state (as restore does) and a controller samples at the start of the next
+  /// run_until.
   void set_stop_conditions(std::vector<StopCondition> conditions);
 
   // --- the built-in controller (see the file comment) ---
   /// Runs `controller` at its sample times from the next run_until on (the first sample at its
   /// start); nullptr removes it. Throws InputError when it does not fit the model
-  /// (Controller::check_sizes). The controller's own state is not part of save()/restore().
+  /// (Controller::check_sizes). Its state (Controller::state) is part of save(); restore()
+  /// needs a controller of the same kind and parameters set first.
   void set_controller(std::shared_ptr<control::Controller> controller);
   /// The controller run inside run_until (nullptr: none).
   const std::shared_ptr<control::Controller>& controller() const { return controller_; }
@@ -162,9 +182,21 @@ class Simulation {
   /// The outputs now (sensors: drafts, heel, trim, levels, flows, GM, …).
   CoupledOutputs current_outputs();
 
-  /// Everything needed to continue from now.
+  /// Everything that influences the future of the run: the DAE state, commands, gates, stop
+  /// conditions, the clocks of outputs and samples, the inner solves' warm starts (network,
+  /// two-way girder and its factorised tangent, mooring catenaries), the built-in controller's
+  /// state and the monitors. Restoring it restarts IDA at the saved time. A continuing run
+  /// restarts there too when commands change then (set before or after save, or by a
+  /// controller sample due then), and the two continuations are then bit-identical; otherwise
+  /// they agree within the integrator's tolerance, unless `restart()` is called with save.
   SavedState save() const;
-  /// Continues from a saved state (of a simulation of the same model).
+  /// Restarts IDA at the current state, as restore() does: a continuing run and one restored
+  /// from a save() taken now are bit-identical (costs one restart: order 1, a new first step).
+  void restart();
+  /// Continues from a saved state (of a simulation of the same model, with a controller of
+  /// the same kind set when one was). The record keeps the outputs and events up to the saved
+  /// time and drops later ones (so that restoring an own earlier state rewinds the record);
+  /// the continuation appends to it. InputError on a state of another model or controller.
   void restore(const SavedState& saved);
 
   const std::vector<double>& output_times() const { return times_; }  ///< s
