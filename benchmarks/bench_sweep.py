@@ -2,7 +2,8 @@
 
 The sweep: FD150's automatic de-ballasting with worn pumps (data/scenarios/deballasting_auto.toml,
 13.0 m to 2.7 m) over ``--cases`` controller gains (default 24, log-spaced over 250 … 4000
-deg/m), each a complete run of a few seconds (the gain changes how often the valves move).
+deg/m), each a complete run (18–35 s on one free core: the gain changes how often the
+valves move).
 It is run twice with :func:`floatdock.sweep.run_sweep`:
 - ``serial=True``: the cases one after another in this process (load, simulate, write each
   case's results; then combine) — what a script looping over ``floatdock.simulate`` does;
