@@ -116,7 +116,10 @@ void bind_coupled_model(py::module_& m) {
       m, "VesselModel", "The docked vessel: a floating body and its hull-bottom height map.")
       .def(py::init<>())
       .def_readwrite("body", &simulation::VesselModel::body)
-      .def_readwrite("bottom", &simulation::VesselModel::bottom);
+      .def_readwrite("bottom", &simulation::VesselModel::bottom)
+      .def_readwrite("girder", &simulation::VesselModel::girder,
+                     "The vessel's hull girder (a GirderModel on its slab stations; its "
+                     "coupling is the dock girder's), or None for a rigid vessel.");
 
   py::class_<simulation::RailCrane>(
       m, "RailCrane",

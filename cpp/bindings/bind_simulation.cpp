@@ -543,6 +543,10 @@ void bind_simulation(py::module_& m) {
           "girder_stations", [](const Simulation& s) { return s.system().girder_stations(); },
           "The girder's stations x (m), empty without a girder.")
       .def_property_readonly(
+          "vessel_girder_stations",
+          [](const Simulation& s) { return s.system().vessel_girder_stations(); },
+          "The vessel's hull-girder stations x (m, vessel body x), empty for a rigid vessel.")
+      .def_property_readonly(
           "girder_factorizations",
           [](const Simulation& s) { return s.system().girder_factorizations(); },
           "Numeric factorisations of the girder stiffness so far (CHOLMOD).")

@@ -41,6 +41,7 @@ from floatdock._core import (
 )
 from floatdock.errors import InputError
 from floatdock.girder import girder_section_properties
+from floatdock.vessel_girder import vessel_girder_model
 from floatdock.hydraulics import Hole, pipe_network
 from floatdock.io.dock import Blocks, DockModel
 from floatdock.io.hull import UDockHull
@@ -643,6 +644,16 @@ def add_vessel(scenario: Scenario, assembly: DockAssembly, pose: InitialPose) ->
                 "expected the dock deeper ([initial] draft) so that the vessel floats clear"
             )
     model = assembly.model
+    if model.girder is not None and scenario.vessel_hull_girder == "flexible":
+        # The vessel's hull girder, bent with the dock's (docs/physics.md §9).
+        vessel.model.girder = vessel_girder_model(
+            settings.model,
+            vessel.sections,
+            mass.mass,
+            float(np.asarray(mass.p_BoBcm_B)[0]),
+            e.draft,
+            scenario.rho,
+        )
     model.vessel = vessel.model
     if blocks is not None:
         if settings.block_friction is not None:  # the [vessel] block_friction override

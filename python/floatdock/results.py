@@ -210,6 +210,10 @@ def results_dataset(
         stations = np.asarray(sim.girder_stations, dtype=float)
         station = {"units": "m", "long_name": "girder station, body x"}
         coords["station"] = ("station", stations, station)
+    if "vessel_station" in used:
+        stations = np.asarray(sim.vessel_girder_stations, dtype=float)
+        station = {"units": "m", "long_name": "vessel hull-girder station, vessel body x"}
+        coords["vessel_station"] = ("vessel_station", stations, station)
     phase_list = [
         {"name": str(p.name), "start": float(p.start), "end": float(p.end), "reason": str(p.reason)}
         for p in phases

@@ -85,7 +85,8 @@ DockingBlockLoads evaluate_docking_blocks(const DockingBlocks& model, DockingBlo
                                           const BodyState& dock, const BodyState& vessel,
                                           const geometry::HeightMap& bottom,
                                           const Eigen::Ref<const Eigen::VectorXd>& top_offset,
-                                          const Eigen::Ref<const Eigen::VectorXd>& offset_rate) {
+                                          const Eigen::Ref<const Eigen::VectorXd>& offset_rate,
+                                          const BottomDeflection* bottom_deflection) {
   const std::size_t n = model.size();
   check_offsets("top_offset", top_offset, n);
   check_offsets("top_offset_rate", offset_rate, n);
@@ -132,7 +133,8 @@ DockingBlockLoads evaluate_docking_blocks(const DockingBlocks& model, DockingBlo
       continue;
     }
     ws.over_hull[i] = 1;
-    const Eigen::Vector3d d = (q.z() - h) * z_S;  // p_T − p_Bot
+    const double z_bottom = bottom_deflection != nullptr ? h + bottom_deflection->at(q.x()) : h;
+    const Eigen::Vector3d d = (q.z() - z_bottom) * z_S;  // p_T − p_Bot
     const double delta = d.dot(n_W);
 
     // δ̇ (docking_blocks.hpp): the top's velocity relative to the vessel, in S, and the slope of

@@ -156,6 +156,29 @@ void validate_coupled_model(const CoupledModel& model) {
                 std::to_string(mass) + " kg; expected the dock's lightship mass " +
                 std::to_string(lightship) + " kg");
   }
+  if (model.vessel && model.vessel->girder) {
+    const GirderModel& girder = *model.vessel->girder;
+    require(model.girder && model.girder->coupling != GirderCoupling::kNone,
+            "vessel.girder: the dock has no girder; expected the vessel's hull girder only "
+            "with the dock's (it takes the dock girder's coupling)");
+    const auto& x = model.vessel->body.sections.stations;
+    const auto elements = static_cast<Eigen::Index>(x.size()) - 1;
+    require(girder.lightship_mass_per_length.size() == elements,
+            "vessel.girder.lightship_mass_per_length: " +
+                std::to_string(girder.lightship_mass_per_length.size()) +
+                " entries; expected one per slab of the vessel (" + std::to_string(elements) + ")");
+    require(girder.point_mass.size() == 0,
+            "vessel.girder.point_mass: expected none (the mass per length holds the vessel's mass)");
+    double mass = 0.0;
+    for (Eigen::Index e = 0; e < elements; ++e) {
+      mass += girder.lightship_mass_per_length(e) * (x[static_cast<std::size_t>(e) + 1] -
+                                                    x[static_cast<std::size_t>(e)]);
+    }
+    const double total = model.vessel->body.mass.mass;
+    require(std::abs(mass - total) <= 1e-6 * total,
+            "vessel.girder: the mass per length adds up to " + std::to_string(mass) +
+                " kg; expected the vessel's mass " + std::to_string(total) + " kg");
+  }
 }
 
 }  // namespace floatdock::simulation

@@ -356,6 +356,10 @@ Eigen::VectorXd CoupledSystem::girder_stations() const {
   return girder_ != nullptr ? Eigen::VectorXd(girder_->stations()) : Eigen::VectorXd();
 }
 
+Eigen::VectorXd CoupledSystem::vessel_girder_stations() const {
+  return girder_ != nullptr ? girder_->vessel_stations() : Eigen::VectorXd();
+}
+
 long CoupledSystem::girder_factorizations() const {
   return girder_ != nullptr ? girder_->factorizations() : 0;
 }

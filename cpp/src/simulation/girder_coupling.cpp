@@ -53,12 +53,14 @@ double point_acceleration_z(const dynamics::Vector6d& nu, const dynamics::Vector
 
 GirderSolver::GirderSolver(const GirderModel& model, const std::vector<double>& stations,
                            const hydrostatics::TankSet& tanks,
-                           const contact::DockingBlocks& blocks, Eigen::Index rail_masses)
+                           const contact::DockingBlocks& blocks, Eigen::Index rail_masses,
+                           GirderSide side)
     : model_(&model),
       tanks_(&tanks),
       solver_(structure::BeamModel(as_vector(stations), model.sections, Eigen::VectorXd(),
                                    structure::BeamSupport::kChord, model.theory)),
-      workspace_(solver_.model()) {
+      workspace_(solver_.model()),
+      side_(side) {
   const structure::BeamModel& beam = solver_.model();
   const Eigen::VectorXd& x = beam.stations();
   const Index nodes = beam.node_count(), elements = beam.element_count();
@@ -98,7 +100,7 @@ GirderSolver::GirderSolver(const GirderModel& model, const std::vector<double>& 
   }
   const Index block_count = static_cast<Index>(blocks.size());
   block_station_.setConstant(block_count, -1);
-  for (Index i = 0; i < block_count; ++i) {
+  for (Index i = 0; i < block_count && side == GirderSide::kDock; ++i) {
     const double bx = blocks.blocks[static_cast<std::size_t>(i)].p_DB_D.x();
     const Index e = element_at(x, bx);
     const Index j = std::abs(x(e) - bx) <= std::abs(x(e + 1) - bx) ? e : e + 1;
@@ -137,6 +139,7 @@ GirderSolver::GirderSolver(const GirderModel& model, const std::vector<double>& 
   element_mass_.setZero(elements);
   element_moment_.setZero(elements);
   deflection_.setZero(nodes);
+  displacement_.setZero(2 * nodes);
   block_offsets_.setZero(block_count);
   springs_.setZero(nodes);
   factored_springs_.setZero(nodes);
@@ -150,6 +153,7 @@ void GirderSolver::set_deflection(const Eigen::Ref<const Eigen::VectorXd>& w) {
                      std::to_string(deflection_.size()) + ")");
   }
   deflection_ = w;
+  for (Index j = 0; j < w.size(); ++j) displacement_(2 * j) = w(j);
   for (Index i = 0; i < block_offsets_.size(); ++i) {
     block_offsets_(i) = block_station_(i) >= 0 ? deflection_(block_station_(i)) : 0.0;
   }
@@ -233,8 +237,19 @@ void GirderSolver::assemble_loads(const GirderLoadState& s, bool relieve) {
   for (Index i = 0; i < mass_points_; ++i) {
     loads_.point_forces(slab_points_ + i) = point_m_(i) * gravity_and_inertia(point_x_(i));
   }
-  // Block reactions on the dock (body z, + up: the blocks press the dock down).
-  if (s.blocks != nullptr) {
+  // Block reactions on the dock (body z, + up: the blocks press the dock down), or on the
+  // vessel at the contact points (+ up: the blocks hold it).
+  if (side_ == GirderSide::kVessel) {
+    for (Index i = 0; i < block_points_; ++i) {
+      const Index k = slab_points_ + mass_points_ + i;
+      if (s.block_x != nullptr && s.block_force != nullptr) {
+        loads_.point_positions(k) = std::clamp((*s.block_x)(i), x(0), x(x.size() - 1));
+        loads_.point_forces(k) = (*s.block_force)(i);
+      } else {
+        loads_.point_forces(k) = 0.0;
+      }
+    }
+  } else if (s.blocks != nullptr) {
     for (Index i = 0; i < block_points_; ++i) {
       loads_.point_forces(slab_points_ + mass_points_ + i) =
           s.blocks->f_DC_D[static_cast<std::size_t>(i)].z();
@@ -356,17 +371,66 @@ void GirderSolver::set_tangent_springs(const Eigen::Ref<const Eigen::VectorXd>& 
 
 double GirderSolver::solve(double relaxation) {
   solver_.solve(loads_, workspace_);
+  return take_solution(relaxation);
+}
+
+double GirderSolver::complete(double relaxation) {
+  solver_.complete(workspace_);
+  return take_solution(relaxation);
+}
+
+double GirderSolver::take_solution(double relaxation) {
   const Eigen::VectorXd& w = workspace_.result().deflection;
   const double change = (w - deflection_).cwiseAbs().maxCoeff();
   if (model_->coupling == GirderCoupling::kTwoWay) {
+    const Eigen::VectorXd& u = workspace_.displacement();
     if (relaxation < 1.0) {
       relaxed_ = deflection_ + relaxation * (w - deflection_);
+      for (Index d = 1; d < u.size(); d += 2) {
+        displacement_(d) += relaxation * (u(d) - displacement_(d));
+      }
       set_deflection(relaxed_);
     } else {
+      for (Index d = 1; d < u.size(); d += 2) displacement_(d) = u(d);
       set_deflection(w);
     }
   }
   return change;
+}
+
+void GirderSolver::set_displacement(const Eigen::Ref<const Eigen::VectorXd>& u) {
+  if (u.size() != displacement_.size() || !u.allFinite()) {
+    throw InputError("girder displacement: " + std::to_string(u.size()) +
+                     " values; expected two finite values (w, rotation) per station (" +
+                     std::to_string(displacement_.size()) + ")");
+  }
+  for (Index d = 1; d < u.size(); d += 2) displacement_(d) = u(d);
+  set_deflection(u(Eigen::seq(0, u.size() - 2, 2)));
+}
+
+void GirderSolver::locate(double px, Index& element, double& xi) const {
+  const structure::BeamModel& beam = solver_.model();
+  const Eigen::VectorXd& x = beam.stations();
+  const double p = std::clamp(px, x(0), x(x.size() - 1));
+  element = element_at(x, p);
+  xi = std::clamp((p - x(element)) / beam.element_length(element), 0.0, 1.0);
+}
+
+double GirderSolver::deflection_at(double px) const {
+  Index e = 0;
+  double xi = 0.0;
+  locate(px, e, xi);
+  return solver_.model().shape_functions(e, xi).dot(displacement_.segment<4>(2 * e));
+}
+
+void GirderSolver::buoyancy_springs(const GirderLoadState& s,
+                                    Eigen::Ref<Eigen::VectorXd> out) const {
+  out.setZero();
+  for (Index e = 0; e < solver_.model().element_count(); ++e) {
+    const double k = s.rho * s.g * s.hull->slab[static_cast<std::size_t>(e)].area;
+    out(e) += 0.5 * k;
+    out(e + 1) += 0.5 * k;
+  }
 }
 
 void GirderSolver::outputs(GirderOutputs& out) const {

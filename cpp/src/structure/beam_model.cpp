@@ -309,6 +309,16 @@ FactorStatus BeamSolver::set_node_springs(const Eigen::Ref<const Eigen::VectorXd
 }
 
 void BeamSolver::solve(const BeamLoads& loads, BeamWorkspace& ws) {
+  if (status_ != FactorStatus::kSuccess) {
+    throw InputError(std::string("BeamSolver::solve: no usable factorisation (status ") +
+                     to_string(status_) + "): " + factor_.message());
+  }
+  prepare(loads, ws);
+  factor_.solve(ws.rhs_, ws.solution_);
+  complete(ws);
+}
+
+void BeamSolver::prepare(const BeamLoads& loads, BeamWorkspace& ws) const {
   const BeamModel& m = model_;
   const Index nodes = m.node_count();
   const Index elements = m.element_count();
@@ -317,10 +327,6 @@ void BeamSolver::solve(const BeamLoads& loads, BeamWorkspace& ws) {
     throw InputError("workspace: sized for " + std::to_string(ws.displacement_.size() / 2) +
                      " nodes; expected a BeamWorkspace of this solver's model (" +
                      std::to_string(nodes) + " nodes)");
-  }
-  if (status_ != FactorStatus::kSuccess) {
-    throw InputError(std::string("BeamSolver::solve: no usable factorisation (status ") +
-                     to_string(status_) + "): " + factor_.message());
   }
   // --- validate the loads ---
   require_size("distributed", loads.distributed.size(), elements, true);
@@ -454,7 +460,17 @@ void BeamSolver::solve(const BeamLoads& loads, BeamWorkspace& ws) {
       if (ra >= 0) ws.rhs_(ra) += ws.element_load_(a, e);
     }
   }
-  factor_.solve(ws.rhs_, ws.solution_);
+  ws.point_at_start_ = point_at_start;
+}
+
+void BeamSolver::complete(BeamWorkspace& ws) const {
+  const BeamModel& m = model_;
+  const Index nodes = m.node_count();
+  const Index elements = m.element_count();
+  const Eigen::VectorXd& x = m.stations();
+  const double span = x(nodes - 1) - x(0);
+  const double point_at_start = ws.point_at_start_;
+  BeamResult& r = ws.result_;
   for (Index d = 0; d < 2 * nodes; ++d) {
     const Index rd = m.reduced_index(d);
     ws.displacement_(d) = rd >= 0 ? ws.solution_(rd) : 0.0;

@@ -429,6 +429,15 @@ GIRDER_COUPLING_TABLE = Table(
             'each output; "two_way": the deflection moves the slabs and the block tops '
             "inside the simulation (docs/physics.md §9)",
         ),
+        Field(
+            "vessel",
+            Choice(("flexible", "rigid")),
+            required=False,
+            default="flexible",
+            doc='the docked vessel\'s hull girder: "flexible" (a beam from the vessel file\'s '
+            "[hull_girder], or its estimate; solved with the dock's, docs/physics.md §9) or "
+            '"rigid" (no vessel beam: a rigid vessel on the blocks)',
+        ),
     ),
     what="a [girder] table",
 )
@@ -951,6 +960,7 @@ class Scenario:
     vessel: VesselSettings | None = None
     control: ControlSettings | None = None
     girder_coupling: str = "one_way"
+    vessel_hull_girder: str = "flexible"  # [girder] vessel: "flexible" or "rigid"
 
     @property
     def max_duration(self) -> float:
@@ -1273,6 +1283,7 @@ def load_scenario(path: str | Path) -> Scenario:
         vessel=vessel,
         control=_control(root, resolver),
         girder_coupling=_girder_coupling(root, dock),
+        vessel_hull_girder=root["girder"]["vessel"] if root["girder"] is not None else "flexible",
     )
 
 

@@ -53,6 +53,7 @@ STIFFNESS = Dimension(mass=1, time=-2)
 MASS_PER_LENGTH = Dimension(mass=1, length=-1)
 DENSITY = Dimension(mass=1, length=-3)
 MOMENT = Dimension(mass=1, length=2, time=-2)
+BENDING_STIFFNESS = Dimension(mass=1, length=3, time=-2)
 
 #: Each dimension's name and SI unit, for messages ("has units of mass; expected a length (m)").
 DIMENSION_NAMES: dict[Dimension, tuple[str, str]] = {
@@ -72,6 +73,7 @@ DIMENSION_NAMES: dict[Dimension, tuple[str, str]] = {
     MASS_PER_LENGTH: ("mass per length", "kg/m"),
     DENSITY: ("density", "kg/m³"),
     MOMENT: ("moment", "N·m"),
+    BENDING_STIFFNESS: ("bending stiffness", "N·m²"),
 }
 
 #: Unit symbol → (factor to the SI unit of its dimension, dimension). Angles convert to degrees.

@@ -1,6 +1,6 @@
 """The vessel model file (``kind = "vessel"``), its schema, dataclasses and loader.
 
-Tables: hull, docking condition, ropes and fenders. See docs/models.md.
+Tables: hull, docking condition, hull girder, ropes and fenders. See docs/models.md.
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ from floatdock.io.mooring import VESSEL_MOORING_TABLE, VesselMooring, vessel_moo
 from floatdock.io.schema import (
     Choice,
     Field,
+    Numbers,
     Quantity,
     Record,
     Table,
@@ -22,7 +23,16 @@ from floatdock.io.schema import (
     read_model_file,
     validate,
 )
-from floatdock.io.units import LENGTH, MASS
+from floatdock.io.units import (
+    BENDING_STIFFNESS,
+    Dimension,
+    FORCE,
+    LENGTH,
+    MASS,
+    MASS_PER_LENGTH,
+    MOMENT,
+    VOLUME,
+)
 
 _LENGTH = Quantity(LENGTH)
 
@@ -48,6 +58,41 @@ CONDITION_TABLE = Table(
     what="a [docking_condition] table",
 )
 
+def _girder_numbers(name: str, dimension: Dimension, bound: str, doc: str) -> Field:
+    return Field(name, Numbers(Quantity(dimension, bound)), required=False, doc=doc)
+
+
+HULL_GIRDER_TABLE = Table(
+    fields=(
+        Field(
+            "x",
+            Numbers(Quantity(LENGTH), min_size=2, ascending=True),
+            required=False,
+            doc="stations of the distributions below (m, body x), covering the hull's length",
+        ),
+        _girder_numbers("bending_stiffness", BENDING_STIFFNESS, "positive", "E I at each x, N·m²"),
+        _girder_numbers("shear_stiffness", FORCE, "positive", "G k A at each x, N"),
+        _girder_numbers(
+            "mass_per_length",
+            MASS_PER_LENGTH,
+            "nonnegative",
+            "the docking condition's mass along x, kg/m (scaled to its mass, "
+            "which it must match within 1 %); default a trapezoid with its mass and LCG",
+        ),
+        _girder_numbers(
+            "section_modulus", VOLUME, "positive", "Z at each x (deck and keel), m³, for stresses"
+        ),
+        Field(
+            "allowable_bending_moment",
+            Quantity(MOMENT, "positive"),
+            required=False,
+            doc="the hull girder's allowable still-water bending moment (sagging and hogging), "
+            "N·m: a safety criterion when given",
+        ),
+    ),
+    what="a [hull_girder] table",
+)
+
 VESSEL_SCHEMA = Table(
     fields=(
         Field("kind", Choice(("vessel",)), doc='"vessel"'),
@@ -55,6 +100,7 @@ VESSEL_SCHEMA = Table(
         Field("description", Text(), required=False, default=""),
         Field("hull", HULL_TABLE),
         Field("docking_condition", CONDITION_TABLE),
+        Field("hull_girder", HULL_GIRDER_TABLE, required=False),
         Field("mooring", VESSEL_MOORING_TABLE, required=False),
     ),
     what="a vessel model",
@@ -83,6 +129,20 @@ class LoadingCondition:
 
 
 @dataclass(frozen=True)
+class HullGirder:
+    """The vessel file's [hull_girder] (SI): distributions at stations ``x`` (empty tuples
+    where not given: estimated, floatdock.vessel_girder) and the allowable moment (None: no
+    criterion)."""
+
+    x: tuple[float, ...] = ()
+    bending_stiffness: tuple[float, ...] = ()
+    shear_stiffness: tuple[float, ...] = ()
+    mass_per_length: tuple[float, ...] = ()
+    section_modulus: tuple[float, ...] = ()
+    allowable_bending_moment: float | None = None
+
+
+@dataclass(frozen=True)
 class VesselModel:
     """A vessel as read from its TOML file, in SI units (names as in the file).
 
@@ -95,6 +155,7 @@ class VesselModel:
     hull_spec: HullSpec
     docking_condition: LoadingCondition
     mooring: VesselMooring | None
+    hull_girder: HullGirder = HullGirder()
 
     def hull(self) -> Hull:
         """The floatdock.Hull of the vessel (built on each call)."""
@@ -148,7 +209,37 @@ def load_vessel(path: str | Path) -> VesselModel:
     hull = hull_from_record(root["hull"], Path(path).parent)
     condition = _condition(root["docking_condition"], hull)
     mooring = vessel_mooring_from_record(root["mooring"], hull) if root["mooring"] else None
-    return VesselModel(root["name"], root["description"], Path(path), hull, condition, mooring)
+    girder = _hull_girder(root["hull_girder"], hull) if root["hull_girder"] else HullGirder()
+    return VesselModel(
+        root["name"], root["description"], Path(path), hull, condition, mooring, girder
+    )
+
+
+def _hull_girder(record: Record, hull: HullSpec) -> HullGirder:
+    (x0, _, _), (x1, _, _) = hull.bounds
+    x = record["x"] or ()
+    series = ("bending_stiffness", "shear_stiffness", "mass_per_length", "section_modulus")
+    given = [key for key in series if record[key] is not None]
+    if given and not x:
+        raise record.error(given[0], "expected the stations 'x' of the distribution as well")
+    for key in given:
+        if len(record[key]) != len(x):
+            raise record.error(
+                key, f"has {len(record[key])} values; expected one per station x ({len(x)})"
+            )
+    if x and (x[0] > x0 + 1e-6 or x[-1] < x1 - 1e-6):
+        raise record.error(
+            "x",
+            f"spans [{x[0]:g}, {x[-1]:g}] m; expected the hull's length [{x0:g}, {x1:g}] m",
+        )
+    if (record["bending_stiffness"] is None) != (record["shear_stiffness"] is None):
+        missing = "shear_stiffness" if record["shear_stiffness"] is None else "bending_stiffness"
+        raise record.error(missing, "expected both bending_stiffness and shear_stiffness or neither")
+    return HullGirder(
+        x=tuple(x),
+        **{key: tuple(record[key] or ()) for key in series},
+        allowable_bending_moment=record["allowable_bending_moment"],
+    )
 
 
 def _condition(record: Record, hull: HullSpec) -> LoadingCondition:

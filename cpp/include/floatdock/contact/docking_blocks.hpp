@@ -111,15 +111,28 @@ struct DockingBlockLoads {
   int blocks_in_contact = 0;  ///< blocks with δ > 0
 };
 
+/// A deflection of the vessel's bottom along its body z (m, + up), read at vessel body x: the
+/// hull girder's (the two-way coupling of the flexible vessel). The bottom at a block is then
+/// z_bottom(x, y) + w(x): the penetration loses what the hull girder rises there.
+class BottomDeflection {
+ public:
+  virtual ~BottomDeflection() = default;
+  /// w at vessel body x (m).
+  virtual double at(double x) const = 0;
+};
+
 /// The blocks' loads with the dock and the vessel in the states `dock`, `vessel` and the
 /// vessel's bottom `vessel_bottom` (vessel body frame). `top_offset` (m, along n_D; e.g. the
 /// girder deflection at the block) and `top_offset_rate` (m/s) are empty (zero) or one value
-/// per block. Fills `workspace`; allocation-free. InputError for offsets of another size.
+/// per block. `bottom_deflection` (may be null) moves the vessel's bottom (its rate is not
+/// included in δ̇, as the top offset's rate is when not given). Fills `workspace`;
+/// allocation-free. InputError for offsets of another size.
 DockingBlockLoads evaluate_docking_blocks(
     const DockingBlocks& model, DockingBlocksWorkspace& workspace, const BodyState& dock,
     const BodyState& vessel, const geometry::HeightMap& vessel_bottom,
     const Eigen::Ref<const Eigen::VectorXd>& top_offset = Eigen::VectorXd(),
-    const Eigen::Ref<const Eigen::VectorXd>& top_offset_rate = Eigen::VectorXd());
+    const Eigen::Ref<const Eigen::VectorXd>& top_offset_rate = Eigen::VectorXd(),
+    const BottomDeflection* bottom_deflection = nullptr);
 
 /// The last evaluation's block reactions as point loads on the dock girder (the
 /// structure::BeamLoads convention): positions = x of each block's top p_DB_D (dock body x, m),

@@ -52,6 +52,12 @@ struct BoundaryBinding {
 struct VesselModel {
   FloatingBodyModel body;                  ///< mass, hull slabs, hydrodynamics, damping
   std::optional<geometry::HeightMap> bottom;  ///< z_bottom(x, y) of the hull (body frame, m)
+  /// The vessel's hull girder (docs/physics.md §9): its sections and mass per length on the
+  /// elements between its slab stations (the distribution must add up to its mass; no point
+  /// masses, tanks or cranes). It takes the dock girder's coupling: one-way, it is solved under
+  /// the rigid vessel's loads at the outputs; two-way, both girders are solved together through
+  /// the blocks. None: a rigid vessel.
+  std::optional<GirderModel> girder;
 };
 
 /// The rail cranes (their model and travel: floatdock/cranes/rail_crane.hpp).

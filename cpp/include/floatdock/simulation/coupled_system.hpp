@@ -154,6 +154,7 @@ class CoupledSystem : public DaeSystem {
   void evaluate_outputs(const Eigen::Ref<const Eigen::VectorXd>& y,
                         const Eigen::Ref<const Eigen::VectorXd>& yp, OutputFrame& frame);
   Eigen::VectorXd girder_stations() const;  ///< m; empty without a girder
+  Eigen::VectorXd vessel_girder_stations() const;  ///< m; empty for a rigid vessel
   long girder_factorizations() const;       ///< CHOLMOD factorisations so far (0: none)
   long residual_count() const { return residual_count_; }  ///< evaluations since construction
 

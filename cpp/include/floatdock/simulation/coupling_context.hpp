@@ -72,10 +72,15 @@ struct CouplingContext {
   FloatingBodyState* dock = nullptr;    ///< never null after assembly
   FloatingBodyState* vessel = nullptr;  ///< null without a vessel
   DeflectableHull* dock_hull = nullptr;
+  DeflectableHull* vessel_hull = nullptr;  ///< null without a vessel
 
   // The girder ("girder"): station and block offsets of the deflected dock (two-way); empty.
   const Eigen::VectorXd* station_offsets = nullptr;
   const Eigen::VectorXd* block_offsets = nullptr;
+  // With the vessel's hull girder (two-way): its stations' offsets and its bottom's deflection
+  // at the blocks; null for a rigid vessel.
+  const Eigen::VectorXd* vessel_station_offsets = nullptr;
+  const contact::BottomDeflection* vessel_bottom_deflection = nullptr;
 
   // The tanks ("tanks"): their water at y, and their gates (1: may give / take water).
   const std::vector<hydrostatics::TankState>* water = nullptr;

@@ -62,6 +62,10 @@ namespace floatdock::simulation {
 /// How the girder takes part in the simulation (see the file comment).
 enum class GirderCoupling { kNone, kOneWay, kTwoWay };
 
+/// Which body a girder belongs to: the dock (blocks at its stations, tanks, cranes) or the
+/// vessel (the blocks' contact points move along it).
+enum class GirderSide { kDock, kVessel };
+
 /// Name of a mode: "none", "one_way", "two_way".
 const char* to_string(GirderCoupling coupling);
 /// Parses a mode name; InputError naming `field` otherwise.
@@ -116,6 +120,10 @@ struct GirderLoadState {
   Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();         ///< dock → earth
   const std::vector<hydrostatics::TankState>* water = nullptr;  ///< the tanks' water
   const contact::DockingBlocksWorkspace* blocks = nullptr;    ///< null: no blocks in contact
+  /// The vessel's girder: the body x (m) of each block's contact point and the block's force
+  /// on the vessel along its body z (N, + up), one per block (null: no blocks in contact).
+  const Eigen::VectorXd* block_x = nullptr;
+  const Eigen::VectorXd* block_force = nullptr;  ///< see block_x
   /// The rail cranes now (CoupledModel::cranes): body x (m) and mass (kg) of each, or null
   /// without cranes. Loaded like the lightship's point masses, at their current x.
   const Eigen::VectorXd* rail_mass_x = nullptr;
@@ -133,9 +141,11 @@ class GirderSolver {
   /// blocks (InputError naming the field): sections, lightship per element, point masses
   /// within the stations, and — for two-way coupling — every block at a station.
   /// `rail_masses`: the number of rail cranes (their point loads follow GirderLoadState).
+  /// `side`: the vessel's girder takes its block loads from GirderLoadState::block_x and
+  /// block_force, and its blocks need not be at stations.
   GirderSolver(const GirderModel& model, const std::vector<double>& stations,
                const hydrostatics::TankSet& tanks, const contact::DockingBlocks& blocks,
-               Eigen::Index rail_masses = 0);
+               Eigen::Index rail_masses = 0, GirderSide side = GirderSide::kDock);
 
   /// The loads at `state` (its hull evaluated at the current deflection); `relieve`: balance
   /// what they leave unbalanced by the rigid-body relief (see the file comment), else the
@@ -147,7 +157,28 @@ class GirderSolver {
   /// Solves for the assembled loads: (K + S) w' = f + S w, then w ← w + r (w' − w) with the
   /// relaxation r ∈ (0, 1] (two-way). Returns max |w' − w| (m).
   double solve(double relaxation = 1.0);
-
+  /// The two halves of solve() around a joint solve of this beam with another
+  /// (structure::BeamPairSolver): prepare() forms the load vector of the assembled loads;
+  /// complete() takes the joint solution from the workspace and updates the deflection as
+  /// solve() does. Returns max |w' − w| (m).
+  void prepare() { solver_.prepare(loads_, workspace_); }
+  double complete(double relaxation = 1.0);
+  /// The slabs' buoyancy stiffness ρ g A_wp lumped at the nodes (N/m) at `state`, into `out`.
+  void buoyancy_springs(const GirderLoadState& state, Eigen::Ref<Eigen::VectorXd> out) const;
+  /// The beam's current deflection at body x (m), from its nodal deflections and rotations by
+  /// the element's shape functions; x is clamped to the stations.
+  double deflection_at(double x) const;
+  /// The element holding body x and the position ξ ∈ [0, 1] in it (x clamped to the stations).
+  void locate(double x, Eigen::Index& element, double& xi) const;
+  /// The current displacements (w, θ per node; m, rad): the iteration's state.
+  const Eigen::VectorXd& displacement() const { return displacement_; }
+  /// Sets the displacements (a saved state or a warm start; updates deflection()).
+  void set_displacement(const Eigen::Ref<const Eigen::VectorXd>& u);
+  /// Per block: its station (dock girder, two-way), else −1.
+  const Eigen::VectorXi& block_stations() const { return block_station_; }
+  /// The beam and its workspace (for a joint solve).
+  const structure::BeamSolver& beam() const { return solver_; }
+  structure::BeamWorkspace& beam_workspace() { return workspace_; }
   /// The current deflection per station (m, the slabs' offsets; zero until a two-way solve).
   const Eigen::VectorXd& deflection() const { return deflection_; }
   /// Sets the deflection (a saved state or the Jacobian's base point); no solve.
@@ -179,7 +210,10 @@ class GirderSolver {
   Eigen::VectorXd point_x_, point_m_;  // the point masses: the model's, then the rail cranes
   Eigen::Index rail_masses_ = 0;
   Eigen::VectorXi block_station_;  // per block: its station (two-way), else −1
+  GirderSide side_ = GirderSide::kDock;
   Eigen::VectorXd deflection_, block_offsets_, springs_, factored_springs_, relaxed_;
+  Eigen::VectorXd displacement_;  // w, θ per node: deflection_ with the rotations
+  double take_solution(double relaxation);
   Eigen::Index slab_points_ = 0, mass_points_ = 0, block_points_ = 0;  // point-load blocks
   double load_imbalance_ = 0.0;  // |net force| / Σ |loads| before the relief
   double load_scale_ = 0.0;      // Σ |weights and inertia| + Σ |buoyancy| per element

@@ -269,9 +269,17 @@ class BeamWorkspace {
   explicit BeamWorkspace(const BeamModel& model);
   /// The last solve's results.
   const BeamResult& result() const { return result_; }
+  /// The reduced consistent load vector of the last BeamSolver::prepare (N, N·m).
+  const Eigen::VectorXd& load_vector() const { return rhs_; }
+  /// The reduced displacements that BeamSolver::complete reads: set by a solver of a larger
+  /// system the beam is part of (structure/beam_pair.hpp).
+  Eigen::VectorXd& reduced_solution() { return solution_; }
+  /// The full displacements (w_j, θ_j per node) of the last complete() (m, rad).
+  const Eigen::VectorXd& displacement() const { return displacement_; }
 
  private:
   friend class BeamSolver;
+  double point_at_start_ = 0.0;                           // point loads at x_0 (N)
   BeamResult result_;
   Eigen::VectorXd rhs_;                                   // reduced load vector
   Eigen::VectorXd solution_;                              // reduced displacements
@@ -304,6 +312,12 @@ class BeamSolver {
   /// outside the stations, missing or non-positive relief mass) or when the last factorisation
   /// failed (message() says why).
   void solve(const BeamLoads& loads, BeamWorkspace& workspace);
+  /// The first half of solve(): validates `loads` and forms the consistent load vector
+  /// (workspace.load_vector()). Throws as solve().
+  void prepare(const BeamLoads& loads, BeamWorkspace& workspace) const;
+  /// The second half of solve(): the results from workspace.reduced_solution() and the loads
+  /// of the last prepare() (the node springs' forces from their deflection, as in solve()).
+  void complete(BeamWorkspace& workspace) const;
 
   /// The current model.
   const BeamModel& model() const { return model_; }

@@ -38,7 +38,8 @@ bool BlocksComponent::evaluate_contact(CouplingContext& c, const Eigen::Ref<cons
   static const Eigen::VectorXd rigid;
   loads_ = contact::evaluate_docking_blocks(
       model_.blocks, workspace_, body_state(y, c.layout.position), body_state(y, c.layout.vessel),
-      *model_.vessel->bottom, c.block_offsets != nullptr ? *c.block_offsets : rigid);
+      *model_.vessel->bottom, c.block_offsets != nullptr ? *c.block_offsets : rigid, rigid,
+      c.vessel_bottom_deflection);
   return true;
 }
 

@@ -42,6 +42,7 @@ FloatingBodyComponent::FloatingBodyComponent(const CoupledModel& model, Role rol
     context.dock_hull = this;
   } else {
     context.vessel = &state_;
+    context.vessel_hull = this;
   }
 }
 
@@ -64,8 +65,9 @@ std::vector<ColumnBlock> FloatingBodyComponent::column_blocks() const {
 }
 
 void FloatingBodyComponent::evaluate(CouplingContext& c, const Eigen::Ref<const Eigen::VectorXd>& y) {
-  const bool deflected = role_ == Role::kDock && c.station_offsets != nullptr;
-  evaluate_floating_body(body_, y.segment(offset(), 13), deflected ? *c.station_offsets : rigid_,
+  const Eigen::VectorXd* offsets =
+      role_ == Role::kDock ? c.station_offsets : c.vessel_station_offsets;
+  evaluate_floating_body(body_, y.segment(offset(), 13), offsets != nullptr ? *offsets : rigid_,
                          state_);
 }
 

@@ -7,9 +7,16 @@
 /// the deflection consistent with the loads of the deflected dock is found by modified Newton
 /// (the hull's stations and the blocks' tops move with it), warm-started from the last
 /// accepted deflection; the dock and the blocks read it (CouplingContext::station_offsets).
+/// With the vessel's hull girder (VesselModel::girder) the component holds both girders:
+/// one-way, the vessel's beam is solved under the rigid vessel's loads at the outputs; two-way,
+/// each iteration solves both beams in one system joined by the blocks' contact stiffness
+/// (structure::BeamPairSolver), the vessel's slabs and its bottom at the blocks following its
+/// deflection (CouplingContext::vessel_station_offsets, vessel_bottom_deflection).
 
+#include <memory>
 #include <optional>
 
+#include "floatdock/structure/beam_pair.hpp"
 #include "floatdock/simulation/component.hpp"
 #include "floatdock/simulation/coupling_context.hpp"
 #include "floatdock/simulation/girder_coupling.hpp"
@@ -35,9 +42,21 @@ class GirderComponent final : public Component {
 
   bool two_way() const { return two_way_; }
   const Eigen::VectorXd& stations() const { return girder_.stations(); }  ///< m
-  long factorizations() const { return static_cast<long>(girder_.factorization_count()); }
+  /// The vessel girder's stations (m, vessel body x); empty for a rigid vessel.
+  Eigen::VectorXd vessel_stations() const;
+  long factorizations() const;
 
  private:
+  // The vessel's bottom at the blocks as its girder deflects it.
+  class VesselBottom final : public contact::BottomDeflection {
+   public:
+    explicit VesselBottom(const GirderSolver& girder) : girder_(girder) {}
+    double at(double x) const override { return girder_.deflection_at(x); }
+
+   private:
+    const GirderSolver& girder_;
+  };
+
   const CoupledModel& model_;
   bool two_way_ = false;
   GirderSolver girder_;
@@ -45,8 +64,24 @@ class GirderComponent final : public Component {
   GirderOutputs out_;
   int out_first_ = 0;
   Eigen::Index monitored_ = 0;  // the station amidships
+  // The vessel's hull girder (null for a rigid vessel) and the joint solve of both.
+  std::optional<GirderModel> vessel_model_;
+  std::unique_ptr<GirderSolver> vessel_;
+  std::unique_ptr<VesselBottom> vessel_bottom_;
+  std::unique_ptr<structure::BeamPairSolver> pair_;
+  Eigen::VectorXd vessel_base_;       // two-way: its displacements at the last accepted residual
+  Eigen::VectorXd block_x_, block_force_;  // per block: contact x on the vessel, force on it
+  Eigen::VectorXd dock_springs_, vessel_springs_;
+  std::vector<structure::BeamLink> links_;
+  GirderOutputs vessel_out_;
+  int vessel_out_first_ = -1;
 
   void assemble(CouplingContext& c, const Eigen::Ref<const Eigen::VectorXd>& y, bool blocks);
+  void assemble_vessel(CouplingContext& c, const Eigen::Ref<const Eigen::VectorXd>& y,
+                       bool blocks);
+  void update_pair_tangent(CouplingContext& c, bool blocks);
+  bool solve_pair(CouplingContext& c, const Eigen::Ref<const Eigen::VectorXd>& y);
+  void restore_pair(const std::vector<double>& values, std::size_t dock_size);
 };
 
 }  // namespace floatdock::simulation
