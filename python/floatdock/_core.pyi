@@ -2046,6 +2046,14 @@ class VesselModel:
     bottom: HeightMap | None
     def __init__(self) -> None:
         ...
+    @property
+    def girder(self) -> GirderModel | None:
+        """
+        The vessel's hull girder (a GirderModel on its slab stations; its coupling is the dock girder's), or None for a rigid vessel.
+        """
+    @girder.setter
+    def girder(self, arg0: GirderModel | None) -> None:
+        ...
 class RailCrane:
     """
     A crane on a rail along the dock's body x axis (simulation/coupled_model.hpp): its mass is not in the dock's lightship; its position and speed along the rail are DAE states.
@@ -2482,6 +2490,11 @@ class Simulation:
     @property
     def valve_names(self) -> list[str]:
         ...
+    @property
+    def vessel_girder_stations(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        The vessel's hull-girder stations x (m, vessel body x), empty for a rigid vessel.
+        """
 class ControllerSensors:
     """
     What a controller sees at a sample time (SI, angles in rad; per tank, valve, pump and block in the model's order).

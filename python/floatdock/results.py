@@ -297,6 +297,18 @@ def _with_girder(ds: xr.Dataset, scenario: Any) -> xr.Dataset:
         section = girder_section_properties(girder)
         modulus = min(section.section_modulus_deck, section.section_modulus_bottom)
         ds.attrs["allowable_bending_moment"] = float(girder.allowable_stress * modulus)
+    vessel = getattr(scenario, "vessel", None)
+    if "vessel_bending_moment" in ds and vessel is not None:
+        ds.attrs["vessel_hull_girder"] = "flexible"
+        moment = ds["vessel_bending_moment"].values
+        if n:
+            ds.attrs["max_vessel_sagging_moment"] = float(max(moment.max(), 0.0))
+            ds.attrs["max_vessel_hogging_moment"] = float(max(-moment.min(), 0.0))
+        allowable = vessel.model.hull_girder.allowable_bending_moment
+        if allowable is not None:
+            ds.attrs["allowable_vessel_bending_moment"] = float(allowable)
+    elif vessel is not None:
+        ds.attrs["vessel_hull_girder"] = "rigid"
     return ds
 
 

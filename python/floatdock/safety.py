@@ -38,7 +38,9 @@ The criteria (docs/physics.md §8 and docs/accidents.md):
   ``vessel_slid_off_blocks`` (:class:`SlideCheck`);
 - ``bending_moment`` ≤ the dataset attribute ``allowable_bending_moment`` (N·m) and
   ``deflection`` ≤ ``allowable_deflection`` (m): the largest |value| over the stations, when the
-  dataset has the girder variables ``bending_moment`` and ``deflection`` (time, station).
+  dataset has the girder variables ``bending_moment`` and ``deflection`` (time, station);
+- ``vessel_bending_moment`` ≤ ``allowable_vessel_bending_moment`` (N·m): the vessel's hull
+  girder, when its file gives ``[hull_girder] allowable_bending_moment`` and the run bends it.
 """
 
 from __future__ import annotations
@@ -349,6 +351,7 @@ def _timelines(ds: xr.Dataset, limits: SafetyLimits) -> list[tuple[Criterion, np
     for name, attribute, units in (
         ("bending_moment", "allowable_bending_moment", "N m"),
         ("deflection", "allowable_deflection", "m"),
+        ("vessel_bending_moment", "allowable_vessel_bending_moment", "N m"),
     ):
         if name in ds and attribute in ds.attrs:
             values = np.abs(_per_time(ds, name))

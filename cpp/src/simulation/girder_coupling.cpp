@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "floatdock/core/errors.hpp"
@@ -375,7 +376,7 @@ double GirderSolver::solve(double relaxation) {
 }
 
 double GirderSolver::complete(double relaxation) {
-  solver_.complete(workspace_);
+  solver_.complete(workspace_, true);
   return take_solution(relaxation);
 }
 
@@ -420,7 +421,24 @@ double GirderSolver::deflection_at(double px) const {
   Index e = 0;
   double xi = 0.0;
   locate(px, e, xi);
-  return solver_.model().shape_functions(e, xi).dot(displacement_.segment<4>(2 * e));
+  const structure::BeamModel& beam = solver_.model();
+  const double homogeneous = beam.shape_functions(e, xi).dot(displacement_.segment<4>(2 * e));
+  // The element's own loads (of the last assembly) bend it between its nodes too.
+  const structure::SectionProperties& section = beam.sections()[static_cast<std::size_t>(e)];
+  const double x0 = beam.stations()(e), length = beam.element_length(e);
+  structure::ClampedElementDeflection own(
+      length, section.bending_stiffness(),
+      beam.theory() == structure::BeamTheory::kEulerBernoulli
+          ? std::numeric_limits<double>::infinity()
+          : section.shear_stiffness(),
+      xi * length);
+  own.add_uniform(loads_.distributed(e));
+  own.add_slope(loads_.distributed_slope(e));
+  for (Index i = 0; i < loads_.point_positions.size(); ++i) {
+    const double a = loads_.point_positions(i) - x0;
+    if (a > 0.0 && a < length) own.add_point(a, loads_.point_forces(i));
+  }
+  return homogeneous + own.value();
 }
 
 void GirderSolver::buoyancy_springs(const GirderLoadState& s,

@@ -463,7 +463,7 @@ void BeamSolver::prepare(const BeamLoads& loads, BeamWorkspace& ws) const {
   ws.point_at_start_ = point_at_start;
 }
 
-void BeamSolver::complete(BeamWorkspace& ws) const {
+void BeamSolver::complete(BeamWorkspace& ws, bool statics_reactions) const {
   const BeamModel& m = model_;
   const Index nodes = m.node_count();
   const Index elements = m.element_count();
@@ -508,6 +508,21 @@ void BeamSolver::complete(BeamWorkspace& ws) const {
         ws.nodal_reaction_(d) = d % 2 == 0 ? -springs_(d / 2) * ws.displacement_(d) : 0.0;
       }
     }
+  }
+  if (statics_reactions && m.support() == BeamSupport::kChord) {
+    // R₀ + R_n + F = 0 and R_n L + M₀ = 0 (moments about x₀; the node springs' forces count
+    // as loads).
+    double force = r.net_force, moment = r.net_moment;
+    for (Index j = 0; j < nodes; ++j) {
+      const double f = ws.nodal_reaction_(2 * j);
+      if (m.reduced_index(2 * j) >= 0) {
+        force += f;
+        moment += f * (x(j) - x(0));
+      }
+    }
+    const double end = -moment / span, start = -force - end;
+    ws.nodal_reaction_(0) = r.reactions(0) = start;
+    ws.nodal_reaction_(2 * (nodes - 1)) = r.reactions(1) = end;
   }
 
   // --- displacements out ---
@@ -568,6 +583,58 @@ void BeamSolver::complete(BeamWorkspace& ws) const {
       r.max_chord_deflection_x = x(j);
     }
   }
+}
+
+ClampedElementDeflection::ClampedElementDeflection(double length, double bending_stiffness,
+                                                   double shear_stiffness, double x)
+    : l_(length),
+      ei_(bending_stiffness),
+      c_(std::isfinite(shear_stiffness) ? bending_stiffness / shear_stiffness : 0.0),
+      x_(std::clamp(x, 0.0, length)) {}
+
+void ClampedElementDeflection::add_uniform(double q) {
+  const double l = l_, x = x_;
+  q1l_ += q * l * l / 2.0;
+  q2l_ += q * l * l * l / 6.0;
+  q3l_ += q * l * l * l * l / 24.0;
+  q1x_ += q * x * x / 2.0;
+  q3x_ += q * x * x * x * x / 24.0;
+}
+
+void ClampedElementDeflection::add_slope(double s) {
+  // q(x) = s (x − l/2): Q = s (x²/2 − l x/2), ∫Q = s (x³/6 − l x²/4), ∫∫Q = s (x⁴/24 − l x³/12),
+  // ∫∫∫Q = s (x⁵/120 − l x⁴/48).
+  auto q1 = [&](double x) { return s * (x * x * x / 6.0 - l_ * x * x / 4.0); };
+  auto q2 = [&](double x) { return s * (x * x * x * x / 24.0 - l_ * x * x * x / 12.0); };
+  auto q3 = [&](double x) {
+    return s * (x * x * x * x * x / 120.0 - l_ * x * x * x * x / 48.0);
+  };
+  q1l_ += q1(l_);
+  q2l_ += q2(l_);
+  q3l_ += q3(l_);
+  q1x_ += q1(x_);
+  q3x_ += q3(x_);
+}
+
+void ClampedElementDeflection::add_point(double a, double force) {
+  // Q = P H(x − a): ∫Q = P (x − a)₊, ∫∫Q = P (x − a)₊² / 2, ∫∫∫Q = P (x − a)₊³ / 6.
+  const double dl = std::max(l_ - a, 0.0), dx = std::max(x_ - a, 0.0);
+  q1l_ += force * dl;
+  q2l_ += force * dl * dl / 2.0;
+  q3l_ += force * dl * dl * dl / 6.0;
+  q1x_ += force * dx;
+  q3x_ += force * dx * dx * dx / 6.0;
+}
+
+double ClampedElementDeflection::value() const {
+  // [l, l²/2; l²/2, l³/6 − c l] (M₀, V₀) = (−∫∫Q(l), −∫∫∫Q(l) + c ∫Q(l)), with E I folded in.
+  const double l = l_, c = c_, x = x_;
+  const double a11 = l, a12 = l * l / 2.0, a22 = l * l * l / 6.0 - c * l;
+  const double b1 = -q2l_, b2 = -q3l_ + c * q1l_;
+  const double det = a11 * a22 - a12 * a12;
+  const double m0 = (b1 * a22 - a12 * b2) / det, v0 = (a11 * b2 - a12 * b1) / det;
+  // E I w(x) = M₀ x²/2 + V₀ x³/6 + ∫∫∫Q(x) − c (V₀ x + ∫Q(x)).
+  return (m0 * x * x / 2.0 + v0 * x * x * x / 6.0 + q3x_ - c * (v0 * x + q1x_)) / ei_;
 }
 
 }  // namespace floatdock::structure

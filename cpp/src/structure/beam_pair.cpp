@@ -1,9 +1,11 @@
 #include "floatdock/structure/beam_pair.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "floatdock/core/errors.hpp"
+#include <Eigen/Dense>
 
 namespace floatdock::structure {
 
@@ -77,10 +79,9 @@ FactorStatus BeamPairSolver::set_tangent(const Eigen::Ref<const Eigen::VectorXd>
       if (r >= 0) entries.emplace_back(static_cast<int>(base + r), static_cast<int>(base + r), s(j));
     }
   }
-  for (const BeamLink& l : links_) {
-    // c = e_{w_j} on beam a, −N on the four DOFs of element e of beam b (constrained ones out).
-    Index dof[5];
-    double c[5];
+  group_links();
+  // c = e_{w_j} on beam a, −N on the four DOFs of element e of beam b (constrained ones out).
+  auto link_vector = [&](const BeamLink& l, Index dof[5], double c[5]) {
     dof[0] = a_.reduced_index(2 * l.node_a);
     c[0] = 1.0;
     const Eigen::Vector4d n = b_.shape_functions(l.element_b, l.xi_b);
@@ -89,11 +90,23 @@ FactorStatus BeamPairSolver::set_tangent(const Eigen::Ref<const Eigen::VectorXd>
       dof[m + 1] = r >= 0 ? size_a_ + r : -1;
       c[m + 1] = -n(m);
     }
-    for (int p = 0; p < 5; ++p) {
-      for (int q = 0; q < 5; ++q) {
-        if (dof[p] >= 0 && dof[q] >= 0) {
-          entries.emplace_back(static_cast<int>(dof[p]), static_cast<int>(dof[q]),
-                               l.stiffness * c[p] * c[q]);
+  };
+  for (std::size_t g = 0; g + 1 < group_start_.size(); ++g) {
+    const Index first = group_start_[g], size = group_start_[g + 1] - first;
+    const double* inverse = inverse_.data() + inverse_start_[g];
+    for (Index p = 0; p < size; ++p) {
+      Index dp[5], dq[5];
+      double cp[5], cq[5];
+      link_vector(links_[static_cast<std::size_t>(members_[static_cast<std::size_t>(first + p)])], dp, cp);
+      for (Index q = 0; q < size; ++q) {
+        link_vector(links_[static_cast<std::size_t>(members_[static_cast<std::size_t>(first + q)])], dq, cq);
+        const double k = inverse[p * size + q];
+        for (int i = 0; i < 5; ++i) {
+          for (int j = 0; j < 5; ++j) {
+            if (dp[i] >= 0 && dq[j] >= 0) {
+              entries.emplace_back(static_cast<int>(dp[i]), static_cast<int>(dq[j]), k * cp[i] * cq[j]);
+            }
+          }
         }
       }
     }
@@ -134,20 +147,105 @@ void BeamPairSolver::solve(BeamWorkspace& wa, const Eigen::Ref<const Eigen::Vect
     const Index r = b_.reduced_index(2 * j);
     if (r >= 0) rhs_(size_a_ + r) += springs_b_(j) * ub(2 * j);
   }
-  for (const BeamLink& l : links_) {
-    const Eigen::Vector4d n = b_.shape_functions(l.element_b, l.xi_b);
-    const double gap = ua(2 * l.node_a) - n.dot(ub.segment<4>(2 * l.element_b));
-    const double force = l.stiffness * gap;
-    const Index r = a_.reduced_index(2 * l.node_a);
-    if (r >= 0) rhs_(r) += force;
-    for (int m = 0; m < 4; ++m) {
-      const Index rb = b_.reduced_index(2 * l.element_b + m);
-      if (rb >= 0) rhs_(size_a_ + rb) -= force * n(m);
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const BeamLink& l = links_[i];
+    gaps_(static_cast<Index>(i)) =
+        ua(2 * l.node_a) -
+        b_.shape_functions(l.element_b, l.xi_b).dot(ub.segment<4>(2 * l.element_b));
+  }
+  for (std::size_t g = 0; g + 1 < group_start_.size(); ++g) {
+    const Index first = group_start_[g], size = group_start_[g + 1] - first;
+    const double* inverse = inverse_.data() + inverse_start_[g];
+    for (Index p = 0; p < size; ++p) {
+      const auto i = static_cast<std::size_t>(members_[static_cast<std::size_t>(first + p)]);
+      double force = 0.0;  // the link's force at u: Σ_q (F⁻¹)_pq gap_q
+      for (Index q = 0; q < size; ++q) {
+        force += inverse[p * size + q] * gaps_(members_[static_cast<std::size_t>(first + q)]);
+      }
+      const BeamLink& l = links_[i];
+      const Index r = a_.reduced_index(2 * l.node_a);
+      if (r >= 0) rhs_(r) += force;
+      const Eigen::Vector4d n = b_.shape_functions(l.element_b, l.xi_b);
+      for (int m = 0; m < 4; ++m) {
+        const Index rb = b_.reduced_index(2 * l.element_b + m);
+        if (rb >= 0) rhs_(size_a_ + rb) -= force * n(m);
+      }
     }
   }
   factor_.solve(rhs_, solution_);
   wa.reduced_solution() = solution_.head(size_a_);
   wb.reduced_solution() = solution_.tail(size_b_);
+}
+
+void BeamPairSolver::link_forces(const Eigen::Ref<const Eigen::VectorXd>& ua,
+                                 const Eigen::Ref<const Eigen::VectorXd>& ub,
+                                 Eigen::Ref<Eigen::VectorXd> out) {
+  out.setZero();
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const BeamLink& l = links_[i];
+    gaps_(static_cast<Index>(i)) =
+        ua(2 * l.node_a) -
+        b_.shape_functions(l.element_b, l.xi_b).dot(ub.segment<4>(2 * l.element_b));
+  }
+  for (std::size_t g = 0; g + 1 < group_start_.size(); ++g) {
+    const Index first = group_start_[g], size = group_start_[g + 1] - first;
+    const double* inverse = inverse_.data() + inverse_start_[g];
+    for (Index p = 0; p < size; ++p) {
+      double force = 0.0;
+      for (Index q = 0; q < size; ++q) {
+        force += inverse[p * size + q] * gaps_(members_[static_cast<std::size_t>(first + q)]);
+      }
+      out(members_[static_cast<std::size_t>(first + p)]) = force;
+    }
+  }
+}
+
+void BeamPairSolver::group_links() {
+  // Group the links (with k > 0) by their element of beam b; each group's F = diag(1/k) + G.
+  const Index n = static_cast<Index>(links_.size());
+  members_.clear();
+  group_start_.assign(1, 0);
+  inverse_start_.assign(1, 0);
+  inverse_.clear();
+  gaps_.setZero(n);
+  std::vector<char> taken(links_.size(), 0);
+  for (Index i = 0; i < n; ++i) {
+    if (taken[static_cast<std::size_t>(i)] || !(links_[static_cast<std::size_t>(i)].stiffness > 0.0)) continue;
+    const Index element = links_[static_cast<std::size_t>(i)].element_b;
+    const Index first = static_cast<Index>(members_.size());
+    for (Index j = i; j < n; ++j) {
+      const BeamLink& l = links_[static_cast<std::size_t>(j)];
+      if (!taken[static_cast<std::size_t>(j)] && l.element_b == element && l.stiffness > 0.0) {
+        taken[static_cast<std::size_t>(j)] = 1;
+        members_.push_back(j);
+      }
+    }
+    const Index size = static_cast<Index>(members_.size()) - first;
+    const SectionProperties& section = b_.sections()[static_cast<std::size_t>(element)];
+    const double length = b_.element_length(element);
+    const double shear = b_.theory() == BeamTheory::kEulerBernoulli
+                             ? std::numeric_limits<double>::infinity()
+                             : section.shear_stiffness();
+    Eigen::MatrixXd f(size, size);
+    for (Index p = 0; p < size; ++p) {
+      const BeamLink& lp = links_[static_cast<std::size_t>(members_[static_cast<std::size_t>(first + p)])];
+      for (Index q = 0; q < size; ++q) {
+        const BeamLink& lq = links_[static_cast<std::size_t>(members_[static_cast<std::size_t>(first + q)])];
+        // the element's deflection at p under a unit upward force at q: a link's force pushes
+        // beam b up there, which opens every gap of the element by G times it
+        ClampedElementDeflection g(length, section.bending_stiffness(), shear, lp.xi_b * length);
+        g.add_point(lq.xi_b * length, 1.0);
+        f(p, q) = g.value();
+      }
+      f(p, p) += 1.0 / lp.stiffness;
+    }
+    const Eigen::MatrixXd inverse = f.inverse();
+    for (Index p = 0; p < size; ++p) {
+      for (Index q = 0; q < size; ++q) inverse_.push_back(0.5 * (inverse(p, q) + inverse(q, p)));
+    }
+    group_start_.push_back(static_cast<Index>(members_.size()));
+    inverse_start_.push_back(static_cast<Index>(inverse_.size()));
+  }
 }
 
 }  // namespace floatdock::structure

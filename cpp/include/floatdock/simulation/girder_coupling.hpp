@@ -165,8 +165,9 @@ class GirderSolver {
   double complete(double relaxation = 1.0);
   /// The slabs' buoyancy stiffness ρ g A_wp lumped at the nodes (N/m) at `state`, into `out`.
   void buoyancy_springs(const GirderLoadState& state, Eigen::Ref<Eigen::VectorXd> out) const;
-  /// The beam's current deflection at body x (m), from its nodal deflections and rotations by
-  /// the element's shape functions; x is clamped to the stations.
+  /// The beam's current deflection at body x (m): its nodal deflections and rotations through
+  /// the element's shape functions plus the element's own bending under its loads of the last
+  /// assembly (structure::ClampedElementDeflection); x is clamped to the stations.
   double deflection_at(double x) const;
   /// The element holding body x and the position ξ ∈ [0, 1] in it (x clamped to the stations).
   void locate(double x, Eigen::Index& element, double& xi) const;
@@ -174,6 +175,11 @@ class GirderSolver {
   const Eigen::VectorXd& displacement() const { return displacement_; }
   /// Sets the displacements (a saved state or a warm start; updates deflection()).
   void set_displacement(const Eigen::Ref<const Eigen::VectorXd>& u);
+  /// The vessel's girder: replaces block i's force in the assembled loads (N, + up), e.g. by
+  /// the force a joint step predicts, for the element's own bending in deflection_at().
+  void set_block_force(Eigen::Index i, double force) {
+    loads_.point_forces(slab_points_ + mass_points_ + i) = force;
+  }
   /// Per block: its station (dock girder, two-way), else −1.
   const Eigen::VectorXi& block_stations() const { return block_station_; }
   /// The beam and its workspace (for a joint solve).

@@ -198,6 +198,32 @@ class BeamModel {
   Eigen::Index reduced_size_ = 0;
 };
 
+/// The deflection at one point x ∈ [0, l] of an element of length l clamped at both ends under
+/// its own loads: what an element's shape functions leave out of the deflection inside an
+/// element that carries loads (nodally exact as they are, the shape functions are the
+/// homogeneous solutions; the deflection inside is theirs plus this particular one, exactly).
+/// Loads + up in the element's own x (0 at its first node): a uniform part q, a linear part
+/// s (x − l/2) and point loads P at a. From V' = q, M' = V, θ' = M / E I, w' = θ − V / G k A
+/// (the sign of beam_model's shear term) with w = θ = 0 at both ends: the end forces V₀, M₀
+/// solve θ(l) = w(l) = 0. Shear stiffness infinity: Euler–Bernoulli. E.g. a uniform load gives
+/// q x² (l − x)² / (24 E I) + q x (l − x) / (2 G k A).
+class ClampedElementDeflection {
+ public:
+  /// The element (m, N·m², N) and the point x (m) at which the deflection is wanted.
+  ClampedElementDeflection(double length, double bending_stiffness, double shear_stiffness,
+                           double x);
+  void add_uniform(double q);             ///< N/m
+  void add_slope(double s);               ///< N/m²: the load s (x − l/2)
+  void add_point(double a, double force); ///< N at a ∈ [0, l]
+  /// The deflection at x (m, + up).
+  double value() const;
+
+ private:
+  double l_, ei_, c_, x_;  // c = E I / (G k A)
+  double q1l_ = 0.0, q2l_ = 0.0, q3l_ = 0.0;  // ∫Q, ∫∫Q, ∫∫∫Q at l (Q = ∫ q)
+  double q1x_ = 0.0, q3x_ = 0.0;              // ∫Q and ∫∫∫Q at x
+};
+
 /// One load set on the beam (the caller's state; re-filled per step, sizes kept → no
 /// allocation). Empty vectors mean "none".
 struct BeamLoads {
@@ -317,7 +343,11 @@ class BeamSolver {
   void prepare(const BeamLoads& loads, BeamWorkspace& workspace) const;
   /// The second half of solve(): the results from workspace.reduced_solution() and the loads
   /// of the last prepare() (the node springs' forces from their deflection, as in solve()).
-  void complete(BeamWorkspace& workspace) const;
+  /// `statics_reactions` (kChord): the two end reactions from the loads' force and moment
+  /// balance instead of the element forces — for a solution of a larger system
+  /// (structure::BeamPairSolver), in which this beam's own equations hold only to the
+  /// iteration's tolerance: V and M are then the exact statics of the loads.
+  void complete(BeamWorkspace& workspace, bool statics_reactions = false) const;
 
   /// The current model.
   const BeamModel& model() const { return model_; }

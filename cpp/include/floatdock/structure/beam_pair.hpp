@@ -12,6 +12,13 @@
 /// ξ in its element e, w_b(ξ) = N_e(ξ) · u_b,e (the element's own shape functions, so that the
 /// link's force on beam b is exactly a point load there): c_a = e_{w_j}, c_b = −N_e(ξ).
 ///
+/// A link inside a loaded element of beam b sees that element bend under the link's own force
+/// between its nodes (structure::ClampedElementDeflection): for a shear-dominated hull girder on
+/// 5 m elements that local flexibility is a tenth of a timber block's. The links in one element
+/// therefore act together through the flexibility F = diag(1/k) + G (G the clamped element's
+/// influence coefficients between their points) and enter the tangent as Σ cᵢ (F⁻¹)ᵢⱼ cⱼᵀ,
+/// the exact stiffness of springs in series with the element's own bending.
+///
 /// One step of the modified Newton iteration of the two-way coupling solves
 ///   T u' = f + (T − K) u
 /// for the new displacements u' from the beams' consistent loads f (BeamSolver::prepare, the
@@ -63,6 +70,12 @@ class BeamPairSolver {
   void solve(BeamWorkspace& wa, const Eigen::Ref<const Eigen::VectorXd>& ua, BeamWorkspace& wb,
              const Eigen::Ref<const Eigen::VectorXd>& ub);
 
+  /// The links' forces of the tangent's linear law at displacements `ua`, `ub`, per link
+  /// (N, on beam b, + up): F⁻¹ C u. Their change between two iterates is the change of the
+  /// blocks' forces the step predicts. Allocation-free.
+  void link_forces(const Eigen::Ref<const Eigen::VectorXd>& ua,
+                   const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> out);
+
   /// The springs and links of the factorised tangent (the iteration's state besides u).
   const Eigen::VectorXd& springs_a() const { return springs_a_; }
   const Eigen::VectorXd& springs_b() const { return springs_b_; }  ///< see springs_a
@@ -82,9 +95,15 @@ class BeamPairSolver {
   Eigen::VectorXd springs_a_, springs_b_;
   std::vector<BeamLink> links_;
   std::vector<std::pair<Eigen::Index, Eigen::Index>> pattern_;  // (node_a, element_b) per link
+  // The links grouped by their element of beam b: members (indices into links_, group by
+  // group) and each group's F⁻¹ (row-major, size² entries), with the groups' offsets.
+  std::vector<Eigen::Index> members_, group_start_, inverse_start_;
+  std::vector<double> inverse_;
+  Eigen::VectorXd gaps_;  // per link: cᵀ u at the current displacements
   Eigen::VectorXd rhs_, solution_;
   FactorStatus status_ = FactorStatus::kLibraryError;
   std::int64_t factorizations_ = 0, analyses_ = 0;
+  void group_links();
 };
 
 }  // namespace floatdock::structure

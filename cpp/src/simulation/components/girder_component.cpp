@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "floatdock/core/errors.hpp"
@@ -11,6 +12,8 @@ namespace floatdock::simulation {
 namespace {
 
 const hydrostatics::TankSet kNoTanks;
+// The largest change of a block's force (N) at which the joint iteration has converged.
+constexpr double kLinkForceTolerance = 1.0;
 const std::vector<hydrostatics::TankState> kNoWater;
 
 }  // namespace
@@ -37,6 +40,8 @@ GirderComponent::GirderComponent(const CoupledModel& model, CouplingContext& con
   dock_springs_.setZero(girder_.stations().size());
   vessel_springs_.setZero(vessel_->stations().size());
   links_.reserve(model.blocks.size());
+  link_block_.reserve(model.blocks.size());
+  vessel_before_.setZero(2 * vessel_->stations().size());
   if (two_way_) {
     vessel_bottom_ = std::make_unique<VesselBottom>(*vessel_);
     pair_ = std::make_unique<structure::BeamPairSolver>(girder_.beam(), vessel_->beam());
@@ -96,6 +101,7 @@ void GirderComponent::update_pair_tangent(CouplingContext& c, bool blocks) {
   v.hull = &c.vessel->hull;
   vessel_->buoyancy_springs(v, vessel_springs_);
   links_.clear();
+  link_block_.clear();
   if (blocks) {
     const contact::DockingBlocksWorkspace& ws = c.blocks->contact_state();
     const Eigen::VectorXi& station = girder_.block_stations();
@@ -107,6 +113,7 @@ void GirderComponent::update_pair_tangent(CouplingContext& c, bool blocks) {
       vessel_->locate(block_x_(i), link.element_b, link.xi_b);
       link.stiffness = ws.normal_stiffness[k];
       links_.push_back(link);
+      link_block_.push_back(i);
     }
   }
   const std::vector<structure::BeamLink>& old = pair_->links();
@@ -134,6 +141,8 @@ bool GirderComponent::solve_pair(CouplingContext& c, const Eigen::Ref<const Eige
   const GirderModel& m = *model_.girder;
   for (int it = 1;; ++it) {
     const bool blocks = c.blocks != nullptr && c.blocks->evaluate_contact(c, y);
+    // Converged when no link's force changes by more than kLinkForceTolerance (1 N; the
+    // deflection tolerance alone lets 1.5e9 N/m blocks move by 150 N each).
     assemble(c, y, blocks);
     assemble_vessel(c, y, blocks);
     update_pair_tangent(c, blocks);
@@ -143,10 +152,38 @@ bool GirderComponent::solve_pair(CouplingContext& c, const Eigen::Ref<const Eige
     pair_->solve(girder_.beam_workspace(), girder_.displacement(), vessel_->beam_workspace(),
                  vessel_->displacement());
     const double relaxation = it > 8 ? 0.5 : 1.0;
+    const std::size_t links = pair_->links().size();
+    link_before_.resize(static_cast<Eigen::Index>(links));  // allocates on growth only
+    link_after_.resize(static_cast<Eigen::Index>(links));
+    vessel_before_ = vessel_->displacement();
+    pair_->link_forces(girder_.displacement(), vessel_before_, link_before_);
     const double change = std::max(girder_.complete(relaxation), vessel_->complete(relaxation));
+    // The vessel bends inside its elements under the blocks' forces (deflection_at): give it
+    // the forces the step predicts, F⁻¹ C Δu on top of the ones it was loaded with, so that the
+    // next contact sees its own bending at the new deflection and not one iterate behind.
+    if (links == links_.size()) {
+      pair_->link_forces(girder_.displacement(), vessel_->displacement(), link_after_);
+      for (std::size_t i = 0; i < links; ++i) {
+        const Eigen::Index b = link_block_[i];
+        vessel_->set_block_force(b, block_force_(b) + link_after_(static_cast<Eigen::Index>(i)) -
+                                        link_before_(static_cast<Eigen::Index>(i)));
+      }
+    }
     girder_.iterations = it;
     vessel_->iterations = it;
-    if (change < m.tolerance) return true;
+    if (std::getenv("FD_DEBUG_PAIR") != nullptr) {
+      const auto& rd = girder_.beam_workspace().result();
+      const auto& rv = vessel_->beam_workspace().result();
+      std::fprintf(stderr, "it %d change %.3e dockMend %.3e vesselMend %.3e links %zu\n", it, change,
+                   rd.bending_moment(rd.bending_moment.size() - 1) / rd.bending_moment.cwiseAbs().maxCoeff(),
+                   rv.bending_moment(rv.bending_moment.size() - 1) / rv.bending_moment.cwiseAbs().maxCoeff(),
+                   links_.size());
+    }
+    double stiffest = 0.0;
+    for (const structure::BeamLink& l : links_) stiffest = std::max(stiffest, l.stiffness);
+    const double tolerance =
+        stiffest > 0.0 ? std::min(m.tolerance, kLinkForceTolerance / stiffest) : m.tolerance;
+    if (change < tolerance) return true;
     if (it >= m.max_iterations || !std::isfinite(change)) return false;
     c.dock_hull->evaluate_deflected(y, girder_.deflection());
     c.vessel_hull->evaluate_deflected(y, vessel_->deflection());

@@ -73,6 +73,8 @@ class GirderComponent final : public Component {
   Eigen::VectorXd block_x_, block_force_;  // per block: contact x on the vessel, force on it
   Eigen::VectorXd dock_springs_, vessel_springs_;
   std::vector<structure::BeamLink> links_;
+  std::vector<Eigen::Index> link_block_;  // per link of links_: its block
+  Eigen::VectorXd link_before_, link_after_, vessel_before_;  // the predicted force change
   GirderOutputs vessel_out_;
   int vessel_out_first_ = -1;
 
