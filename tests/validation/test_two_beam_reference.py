@@ -18,11 +18,14 @@ cases show that it does, and how fast:
   stiff, heavily founded one, the middle spring with a gap that closes or not, one crushed;
   closed forms of the statics of a rigid body on springs.
 
-The Euler–Bernoulli cases use GA = 1e6 EI β² (or per L⁻²): a shear deflection of 1e-6 of the
-bending one. Tolerances: the element size h = 1/(20β) or L/80 makes the discretisation error
-of the deflections and moments below 1e-4 (it falls as h², checked by halving h); the
-tolerances 3e-4 (1e-3 for the infinite beam, truncated at 20/β and compared across the whole
-curve) leave room for that and round-off only.
+The Euler–Bernoulli cases use GA = 1e6 EI β²: a shear deflection of 1e-6 of the
+bending one. Tolerances: with the element size h = 1/(20β), L/160 (the finite beams) or L/80
+(the simply supported ones) the discretisation error is at most 1.4e-4 of the compared values
+(measured: the simply supported beam's deflection under the uniform load; the finite beams'
+7e-5 or less) and 2.5e-4 of the peaks over the infinite beam's whole curves; it falls as h²
+(checked by halving h). The tolerances, 3e-4 (1e-3 for the infinite beam's curves, truncated at
+20/β), leave room for that and round-off only; the moments of the statically determinate
+simply supported beam are exact (1e-9).
 """
 
 from __future__ import annotations
@@ -86,7 +89,7 @@ def test_infinite_beam_on_winkler_foundation() -> None:
 def test_finite_free_free_beam_hetenyi(beta_l: float) -> None:
     length = beta_l / BETA
     beam, _ = _free_free(length, 0.0)
-    s = solve(beam, h=length / 80)
+    s = solve(beam, h=length / 160)
     bl = beta_l
     w_ref = (
         -P * BETA / (2 * K) * (math.cosh(bl) + math.cos(bl) + 2) / (math.sinh(bl) + math.sin(bl))
