@@ -41,7 +41,6 @@ from floatdock._core import (
 )
 from floatdock.errors import InputError
 from floatdock.girder import girder_section_properties
-from floatdock.vessel_girder import vessel_girder_model
 from floatdock.hydraulics import Hole, pipe_network
 from floatdock.io.dock import Blocks, DockModel
 from floatdock.io.hull import UDockHull
@@ -49,6 +48,7 @@ from floatdock.io.scenario import Scenario
 from floatdock.io.vessel import VesselModel
 from floatdock.model_check import dock_stations, tank_set
 from floatdock.mooring import dock_line_set, dock_vessel_links
+from floatdock.vessel_girder import vessel_girder_model
 
 #: Leak conductance of a closed valve in the coupled simulation, m²/s (see assemble_dock).
 CLOSED_LINK_CONDUCTANCE = 1e-6

@@ -74,9 +74,11 @@ def equivalent_box_section(
 def trapezoid_mass_per_length(
     stations: np.ndarray, mass: float, lcg: float, x0: float, x1: float
 ) -> np.ndarray:
-    """Mass per length on each element between ``stations`` (kg/m): the linear density on
-    [x0, x1] with the mass and centroid ``lcg``, a triangle from the near end when a linear
-    one would turn negative; the exact mass of each element over its length."""
+    """Mass per length on each element between ``stations`` (kg/m).
+
+    The linear density on [x0, x1] with the mass and centroid ``lcg``, a triangle from the near
+    end when a linear one would turn negative; the exact mass of each element over its length.
+    """
     length = x1 - x0
     lo, hi = x0, x1
     if lcg < x0 + length / 3.0:
@@ -147,7 +149,7 @@ def vessel_girder_model(
             rule_moment_of_inertia(length, breadth, min(block, 1.0)), breadth, depth
         )
         if girder.section_modulus:
-            z = float(np.min(girder.section_modulus))
+            least = float(np.min(girder.section_modulus))
             section = _core.SectionProperties(
                 youngs_modulus=section.youngs_modulus,
                 shear_modulus=section.shear_modulus,
@@ -155,8 +157,8 @@ def vessel_girder_model(
                 neutral_axis_z=section.neutral_axis_z,
                 second_moment=section.second_moment,
                 shear_area=section.shear_area,
-                section_modulus_deck=z,
-                section_modulus_bottom=z,
+                section_modulus_deck=least,
+                section_modulus_bottom=least,
             )
         props = [section]
     if girder.mass_per_length:

@@ -54,9 +54,11 @@ def test_the_equivalent_box_has_the_moment_of_inertia() -> None:
 
 @pytest.mark.parametrize("lcg", [55.0, 57.5, 20.0, 105.0])
 def test_the_trapezoid_has_the_mass_and_lcg(lcg: float) -> None:
-    """Any stations: the elements hold the mass exactly; on fine ones their first moment (at
-    the elements' middles, an O(h²) quadrature) is the LCG; never negative (a triangle beyond
-    the middle third)."""
+    """The elements hold the mass exactly, never negative; their first moment is the LCG.
+
+    On fine stations the first moment at the elements' middles (an O(h²) quadrature) is the
+    LCG; a triangle beyond the middle third keeps the density ≥ 0.
+    """
     x = np.array([0.0, 3.0, 10.0, 15.0, 40.0, 57.5, 80.0, 100.0, 112.0, 115.0])
     per_length = trapezoid_mass_per_length(x, 8.0e6, lcg, 0.0, 115.0)
     assert (per_length >= 0).all()
@@ -123,7 +125,7 @@ def test_a_mass_that_does_not_add_up_is_refused(tmp_path: Path) -> None:
     )
     vessel = load_vessel(path)
     sections = _core.HullSections(vessel.hull(), [0.0, 50.0, 115.0])
-    with pytest.raises(InputError, match="mass_per_length: adds up to 6900.0 t"):
+    with pytest.raises(InputError, match=r"mass_per_length: adds up to 6900\.0 t"):
         vessel_girder_model(vessel, sections, 8.0e6, 55.0, 4.8)
 
 

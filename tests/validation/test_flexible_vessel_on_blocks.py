@@ -59,27 +59,19 @@ millimetre along x) and its small-angle geometry (trims below 0.02°); each far 
 the peaks — and (d), which is not: the vessel's deflection at a block that is not at one of its
 stations.
 
-**The engine's discrepancy (d).** With the engine's own vessel mesh (``assemble_vessel``:
-stations every 5 m, the keel blocks every 2.5 m, so every other keel block meets the vessel in
-the middle of an element) the engine misses the reference by 2.5 % of the largest reaction on
-the block reactions (K10: 4.56 MN against 4.36 MN; the largest reaction 8.0 MN at K07) and by
-1.7 % of the peak on the vessel's deflection (s = 40 m: a nearly uniform 0.22 mm offset of the
-middle against a peak of 13.2 mm); the other curves agree within 0.7 % (the vessel's moment),
-0.2 % and 0.08 % (the dock's moment and deflection). The reactions alternate: the keel blocks
-inside a vessel element carry 0.09–0.14 MN (17–25 %) less than the reference, those at its
-stations 0.03–0.04 MN more. The cause is the vessel's bottom deflection at the block
-(``contact::BottomDeflection``, ``GirderSolver::deflection_at``): it interpolates the nodal
-displacements with the element's shape functions, which are exact for an element loaded only at
-its nodes; they leave out the element's fixed-end deflection under its own loads — the weight
-(q l²/8GA + q l⁴/384EI = 0.16 mm for RV115's 0.71 MN/m over 5 m, almost all of it shear) and
-the block's own force (about −0.05 mm for 0.5 MN) — against a block compression of 0.3–0.5 mm.
-The proof: with a vessel station under every block (``station_at_every_block``, the same engine
-with the vessel's stations every 2.5 m) the engine and the reference agree to 1.2e-4
-(reactions), 1.2e-4 and 1.6e-4 (the dock's deflection and moment), 5.9e-4 and 3.0e-4 (the
-vessel's), and halving once more (1.25 m) changes them by less than 1e-4. The default mesh's
-two misses are kept as strict expected failures (``DEFAULT_MESH_MISSES``): the tolerance is not
-loosened for them, and they turn into failures once the engine adds the elements' own loads to
-the interpolated deflection (or puts stations under the blocks).
+**(d) The vessel's bottom inside its elements.** With the engine's own vessel mesh
+(``assemble_vessel``: stations every 5 m, the keel blocks every 2.5 m, so every other keel block
+meets the vessel in the middle of an element) the deflection at a block is the element's
+shape-function interpolation of its nodal displacements plus the element's own bending under its
+loads (``structure::ClampedElementDeflection``: the weight, q l²/8GA + q l⁴/384EI = 0.16 mm for
+RV115's 0.71 MN/m over 5 m, almost all of it shear, and the blocks' own forces, about −0.05 mm
+for 0.5 MN), against block compressions of 0.3–0.5 mm. Without that term the engine missed the
+reference by 2.5 % on the reactions and 1.7 % on the vessel's deflection; with it, measured:
+reactions 2.5e-4 of the largest (K41), the dock's deflection 1.5e-4 and moment 2.5e-4, the
+vessel's deflection 1.1e-3 and moment 6.6e-4. The same engine with a vessel station under every
+block (``station_at_every_block``, stations every 2.5 m) agrees to 1.2e-4 (reactions), 1.2e-4
+and 1.6e-4 (the dock's), 5.8e-4 and 3.0e-4 (the vessel's); halving once more (1.25 m) changes
+them by less than 1e-4.
 """
 
 from __future__ import annotations
@@ -328,25 +320,6 @@ def _relative_error(engine: np.ndarray, expected: np.ndarray) -> tuple[float, in
     return float(error.max() / np.abs(expected).max()), int(error.argmax())
 
 
-#: The engine's default vessel mesh misses the reference by more than 1 % on these: the vessel's
-#: bottom at a block inside one of its 5 m elements is interpolated with the element's shape
-#: functions, which leave out the element's own loads (its weight, the block's force): see the
-#: module docstring, "The engine's discrepancy".
-DEFAULT_MESH_MISSES = {"block_force", "vessel_deflection"}
-
-
-def _known_discrepancy(request: pytest.FixtureRequest, case: dict[str, Any], name: str) -> None:
-    if case["mesh"] == "default" and name in DEFAULT_MESH_MISSES:
-        request.applymarker(
-            pytest.mark.xfail(
-                strict=True,
-                reason="the vessel's deflection inside its elements leaves out their loads "
-                "(5 m vessel slabs, blocks every 2.5 m): 2.5 % on the reactions, 1.7 % on "
-                "its deflection",
-            )
-        )
-
-
 def test_the_case_is_static(case: dict[str, Any]) -> None:
     """At rest, upright, the vessel out of the water, the pontoon immersed.
 
@@ -369,15 +342,14 @@ def test_the_case_is_static(case: dict[str, Any]) -> None:
     assert 0.5 < immersion.min() and immersion.max() < 4.0
 
 
-def test_block_reactions(
-    request: pytest.FixtureRequest, case: dict[str, Any], reference: dict[str, Any]
-) -> None:
+def test_block_reactions(case: dict[str, Any], reference: dict[str, Any]) -> None:
     engine = np.asarray(case["ds"]["block_force"].values[-1], dtype=float)
     expected = reference["force"]
     assert engine.sum() == pytest.approx(expected.sum(), rel=1e-4)  # both carry the weight
-    _known_discrepancy(request, case, "block_force")
     error, at = _relative_error(engine, expected)
     names = [str(n) for n in case["ds"]["block"].values]
+    print(f"{case['mesh']} mesh: block reactions, largest error {error:.2e} of the largest "
+          f"reaction at {names[at]}")
     assert error < TOLERANCE, (error, names[at], engine[at], expected[at])
 
 
@@ -391,7 +363,6 @@ def test_block_reactions(
     ],
 )
 def test_curves(
-    request: pytest.FixtureRequest,
     case: dict[str, Any],
     reference: dict[str, Any],
     name: str,
@@ -402,8 +373,9 @@ def test_curves(
     result = getattr(reference["solution"], beam)
     expected = getattr(result, quantity)(stations)
     engine = np.asarray(case["ds"][name].values[-1], dtype=float)
-    _known_discrepancy(request, case, name)
     error, at = _relative_error(engine, expected)
+    print(f"{case['mesh']} mesh: {name}, largest error {error:.2e} of the peak at "
+          f"{stations[at]:g} m")
     assert error < TOLERANCE, (
         error,
         stations[at],

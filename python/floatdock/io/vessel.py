@@ -25,13 +25,13 @@ from floatdock.io.schema import (
 )
 from floatdock.io.units import (
     BENDING_STIFFNESS,
-    Dimension,
     FORCE,
     LENGTH,
     MASS,
     MASS_PER_LENGTH,
     MOMENT,
     VOLUME,
+    Dimension,
 )
 
 _LENGTH = Quantity(LENGTH)
@@ -130,9 +130,11 @@ class LoadingCondition:
 
 @dataclass(frozen=True)
 class HullGirder:
-    """The vessel file's [hull_girder] (SI): distributions at stations ``x`` (empty tuples
-    where not given: estimated, floatdock.vessel_girder) and the allowable moment (None: no
-    criterion)."""
+    """The vessel file's [hull_girder] (SI).
+
+    Distributions at stations ``x`` (empty tuples where not given: estimated,
+    floatdock.vessel_girder) and the allowable moment (None: no criterion).
+    """
 
     x: tuple[float, ...] = ()
     bending_stiffness: tuple[float, ...] = ()
@@ -234,7 +236,9 @@ def _hull_girder(record: Record, hull: HullSpec) -> HullGirder:
         )
     if (record["bending_stiffness"] is None) != (record["shear_stiffness"] is None):
         missing = "shear_stiffness" if record["shear_stiffness"] is None else "bending_stiffness"
-        raise record.error(missing, "expected both bending_stiffness and shear_stiffness or neither")
+        raise record.error(
+            missing, "expected both bending_stiffness and shear_stiffness or neither"
+        )
     return HullGirder(
         x=tuple(x),
         **{key: tuple(record[key] or ()) for key in series},

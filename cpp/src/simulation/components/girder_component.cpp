@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "floatdock/core/errors.hpp"
@@ -171,14 +170,6 @@ bool GirderComponent::solve_pair(CouplingContext& c, const Eigen::Ref<const Eige
     }
     girder_.iterations = it;
     vessel_->iterations = it;
-    if (std::getenv("FD_DEBUG_PAIR") != nullptr) {
-      const auto& rd = girder_.beam_workspace().result();
-      const auto& rv = vessel_->beam_workspace().result();
-      std::fprintf(stderr, "it %d change %.3e dockMend %.3e vesselMend %.3e links %zu\n", it, change,
-                   rd.bending_moment(rd.bending_moment.size() - 1) / rd.bending_moment.cwiseAbs().maxCoeff(),
-                   rv.bending_moment(rv.bending_moment.size() - 1) / rv.bending_moment.cwiseAbs().maxCoeff(),
-                   links_.size());
-    }
     double stiffest = 0.0;
     for (const structure::BeamLink& l : links_) stiffest = std::max(stiffest, l.stiffness);
     const double tolerance =
