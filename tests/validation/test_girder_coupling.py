@@ -14,11 +14,13 @@ Cases and references:
   apart from the girder's deflection w, and the block law is linear, so under the flat bottom
   each block's compression less the deflection of its station (a block top raised by w is
   compressed w more) is the distance between two planes: δ_i − w_i = a + b x_i + c y_i for
-  two-way coupling, δ_i = a + b x_i + c y_i for one-way (the dynamics never see w). The
-  girder's loads are in equilibrium: the end shear
-  force and moment (the chord reactions) vanish against the loads.
+  two-way coupling with a rigid vessel ([girder] vessel = "rigid"), δ_i − w_i + w_S(s_i) with
+  the flexible vessel (its bottom raised by its own deflection w_S at the block's s_i is
+  compressed that much less), δ_i = a + b x_i + c y_i for one-way (the dynamics never see w).
+  The girders' loads are in equilibrium: the end shear force and moment (the chord reactions)
+  vanish against the loads, the dock's and the vessel's.
 - The stiff limit: with E × 1000 the two-way deflection tends to the one-way one (the feedback
-  vanishes).
+  vanishes) — for the rigid vessel, and for the flexible one when it is stiffened as much.
 
 Tolerances: the independent load curve integrates the same physics exactly (trapezoid rule on
 0.5 mm steps, error below 1e-7 relative); the engine's equilibrium draught is converged to
@@ -112,11 +114,17 @@ def resting() -> dict[str, Any]:
     scenario = fd.load_scenario(SCENARIOS / "vessel_undocking.toml")
     settle = Phase(name="settle", max_duration=SETTLE, stop_when=(), actions=())
     out = {}
-    for coupling in ("one_way", "two_way"):
-        held = dataclasses.replace(scenario, phases=(settle,), girder_coupling=coupling)
+    for name, coupling, vessel in (
+        ("one_way", "one_way", "flexible"),
+        ("two_way", "two_way", "flexible"),
+        ("two_way_rigid", "two_way", "rigid"),
+    ):
+        held = dataclasses.replace(
+            scenario, phases=(settle,), girder_coupling=coupling, vessel_hull_girder=vessel
+        )
         sim, _, phases, status, message = fd.run_scenario(held)
         assert status == "completed", message
-        out[coupling] = results_dataset(sim, held, phases, status, message)
+        out[name] = results_dataset(sim, held, phases, status, message)
     return out
 
 
@@ -131,19 +139,38 @@ def _plane_residual(ds: Any, with_deflection: bool) -> tuple[float, int]:
     if with_deflection:
         w = np.interp(x, ds["station"].values, ds["deflection"].values[k])
         gap = delta - w
+        if "vessel_deflection" in ds:
+            # the vessel's bottom at the blocks' s: a station under every loaded block
+            s = x - (ds["vessel_position"].values[k][0] - ds["dock_position"].values[k][0])
+            w_s = np.interp(s, ds["vessel_station"].values, ds["vessel_deflection"].values[k])
+            stations = ds["vessel_station"].values
+            on_station = np.abs(s[:, None] - stations[None, :]).min(axis=1) < 1e-2
+            loaded &= on_station
+            gap = gap + w_s
     a = np.column_stack([np.ones(loaded.sum()), x[loaded], y[loaded]])
     coefficients, *_ = np.linalg.lstsq(a, gap[loaded], rcond=None)
     return float(np.abs(a @ coefficients - gap[loaded]).max()), int(loaded.sum())
 
 
-def test_blocks_follow_the_deflected_girder_in_two_way_coupling(resting: dict[str, Any]) -> None:
-    one, two = resting["one_way"], resting["two_way"]
+@pytest.mark.parametrize("two_way", ["two_way", "two_way_rigid"])
+def test_blocks_follow_the_deflected_girder_in_two_way_coupling(
+    resting: dict[str, Any], two_way: str
+) -> None:
+    """One-way and two-way (flexible or rigid vessel): the compressions on their planes.
+
+    With the flexible vessel only the blocks under its stations are fitted: between its
+    stations its deflection also has the element's own bending (the validation in
+    tests/validation/test_flexible_vessel_on_blocks.py checks those blocks against an
+    independent solution).
+    """
+    one, two = resting["one_way"], resting[two_way]
     residual_one, n_one = _plane_residual(one, with_deflection=False)
     residual_two, n_two = _plane_residual(two, with_deflection=True)
-    print(f"one-way: {n_one} loaded blocks, plane residual {residual_one:.2e} m; two-way: "
+    print(f"one-way: {n_one} loaded blocks, plane residual {residual_one:.2e} m; {two_way}: "
           f"{n_two} loaded blocks, plane residual of δ − w {residual_two:.2e} m")
     assert residual_one < 2e-5
     assert residual_two < 2e-5
+    assert n_two >= 10
     # Without the deflection the two-way compressions are not planar: the girder's sag is
     # centimetres, a thousand times the fit's tolerance.
     assert _plane_residual(two, with_deflection=False)[0] > 1e-3
@@ -158,6 +185,13 @@ def test_blocks_follow_the_deflected_girder_in_two_way_coupling(resting: dict[st
 
 def test_girder_loads_are_in_equilibrium(resting: dict[str, Any]) -> None:
     for coupling, ds in resting.items():
+        if "vessel_bending_moment" in ds:
+            m_vessel = ds["vessel_bending_moment"].values
+            v_vessel = ds["vessel_shear_force"].values
+            ends = np.abs(m_vessel[:, [0, -1]]).max() / np.abs(m_vessel).max()
+            print(f"{coupling}: the vessel's end moments {ends:.1e} of its largest")
+            assert ends < 1e-3
+            assert np.abs(v_vessel[:, -1]).max() < 1e-3 * np.abs(v_vessel).max()
         moment = ds["bending_moment"].values
         shear = ds["shear_force"].values
         m_end = np.abs(moment[:, -1]).max() / np.abs(moment).max()
@@ -172,7 +206,15 @@ def test_girder_loads_are_in_equilibrium(resting: dict[str, Any]) -> None:
         assert float(ds["girder_load_imbalance"].values[-10:].max()) < 1e-3
 
 
-def test_two_way_tends_to_one_way_for_a_stiff_girder(tmp_path: Path) -> None:
+@pytest.mark.parametrize("vessel", ["rigid", "stiff"])
+def test_two_way_tends_to_one_way_for_a_stiff_girder(tmp_path: Path, vessel: str) -> None:
+    """E × 1000 on the dock, and the vessel rigid or its hull girder stiffened: two-way → one-way.
+
+    The vessel's rules estimate (2.4e12 N·m², 1.4e10 N) times 1e5: on blocks of 1.5e9 N/m a
+    vessel only 1000 times stiffer still bends by about 0.03 mm over its span under its
+    overhangs, against compressions of 0.5 mm (measured 4.0 % here; 1e4: 1.8 %; 1e5: 1.54 %,
+    against 1.43 % for the rigid vessel: the flexible vessel tends to the rigid one).
+    """
     source = (ROOT / "data" / "docks" / "fd150.toml").read_text(encoding="utf-8")
     stiff = source.replace('youngs_modulus = "206 GPa"', 'youngs_modulus = "206000 GPa"')
     assert stiff != source
@@ -186,7 +228,16 @@ def test_two_way_tends_to_one_way_for_a_stiff_girder(tmp_path: Path) -> None:
     vessel_dir.mkdir()
     for f in (ROOT / "data" / "vessels").iterdir():
         (vessel_dir / f.name).write_bytes(f.read_bytes())
+    if vessel == "stiff":
+        with (vessel_dir / "rv115.toml").open("a", encoding="utf-8") as out:
+            out.write(
+                "\n[hull_girder]\nx = [0.0, 115.0]\nbending_stiffness = [2.4e17, 2.4e17]\n"
+                "shear_stiffness = [1.4e15, 1.4e15]\n"
+            )
     base = fd.load_scenario(scenario_path)
+    base = dataclasses.replace(
+        base, vessel_hull_girder="rigid" if vessel == "rigid" else "flexible"
+    )
     settle = Phase(name="settle", max_duration=60.0, stop_when=(), actions=())
     results = {}
     for coupling in ("one_way", "two_way"):
