@@ -73,10 +73,18 @@ void bind_hydraulics(py::module_& m) {
         "Darcy friction factor f(Re, ε/D): laminar 64/Re, C¹ transition, turbulent law.");
 
   py::class_<NodeSpec>(m, "NodeSpec", "A node of a network description.")
-      .def(py::init([](std::string name, NodeKind kind) { return NodeSpec{std::move(name), kind}; }),
-           py::arg("name"), py::arg_v("kind", NodeKind::kJunction, "NodeKind.junction"))
+      .def(py::init([](std::string name, NodeKind kind, double entrance, double exit) {
+             return NodeSpec{std::move(name), kind, entrance, exit};
+           }),
+           py::arg("name"), py::arg_v("kind", NodeKind::kJunction, "NodeKind.junction"),
+           py::arg("entrance_loss_coefficient") = kSharpEntranceLoss,
+           py::arg("exit_loss_coefficient") = kSubmergedExitLoss)
       .def_readwrite("name", &NodeSpec::name)
-      .def_readwrite("kind", &NodeSpec::kind);
+      .def_readwrite("kind", &NodeSpec::kind)
+      .def_readwrite("entrance_loss_coefficient", &NodeSpec::entrance_loss_coefficient,
+                     "boundary node: K of the flow out of it into a link (default 0.5)")
+      .def_readwrite("exit_loss_coefficient", &NodeSpec::exit_loss_coefficient,
+                     "boundary node: K of the flow from a link into it (default 1.0)");
 
   py::class_<LinkSpec>(m, "LinkSpec",
                        "A link of a network description (SI units; valve openings in degrees).")
@@ -106,6 +114,12 @@ void bind_hydraulics(py::module_& m) {
       .def_readwrite("head_linear", &LinkSpec::head_linear, "pump a1, s/m²")
       .def_readwrite("head_quadratic", &LinkSpec::head_quadratic, "pump a2, s²/m⁵ (< 0)")
       .def_readwrite("rated_flow", &LinkSpec::rated_flow, "pump rated flow, m³/s")
+      .def_readwrite("max_flow", &LinkSpec::max_flow,
+                     "pump run-out flow at rated speed, m³/s (None: 1.2 × rated flow)")
+      .def_readwrite("npsh_required", &LinkSpec::npsh_required,
+                     "pump NPSH required at the rated point, m (None: the default rule; 0: "
+                     "not checked)")
+      .def_readwrite("position", &LinkSpec::position, "pump impeller position, body frame, m")
       .def_readwrite("discharge_coefficient", &LinkSpec::discharge_coefficient, "orifice C_d")
       .def_readwrite("area", &LinkSpec::area, "orifice nominal area, m²");
 
@@ -120,7 +134,14 @@ void bind_hydraulics(py::module_& m) {
       .def_readwrite("check_valve_band", &NetworkOptions::check_valve_band, "m")
       .def_readwrite("gate_band", &NetworkOptions::gate_band, "m")
       .def_readwrite("closed_link_conductance", &NetworkOptions::closed_link_conductance,
-                     "m²/s");
+                     "m²/s")
+      .def_readwrite("density", &NetworkOptions::density, "kg/m³ (NPSH)")
+      .def_readwrite("atmospheric_pressure", &NetworkOptions::atmospheric_pressure, "Pa")
+      .def_readwrite("vapour_pressure", &NetworkOptions::vapour_pressure, "Pa")
+      .def_readwrite("runout_band", &NetworkOptions::runout_band,
+                     "fraction of n Q_max over which the head falls n² H₀ beyond run-out")
+      .def_readwrite("cavitation_band", &NetworkOptions::cavitation_band,
+                     "NPSH deficit (fraction of NPSH_R) over which the head falls n² H₀");
 
   py::class_<NetworkSpec>(m, "NetworkSpec", "Nodes, links and options of a network.")
       .def(py::init<>())
@@ -177,6 +198,13 @@ void bind_hydraulics(py::module_& m) {
       .def_property_readonly("state_size", &PipeNetwork::state_size)
       .def_readonly("column_starts", &PipeNetwork::column_starts)
       .def_readonly("row_indices", &PipeNetwork::row_indices)
+      .def_readonly("pump_rated_flow", &PipeNetwork::pump_rated_flow, "m³/s")
+      .def_readonly("pump_max_flow", &PipeNetwork::pump_max_flow, "run-out flow, m³/s")
+      .def_readonly("pump_npsh_required", &PipeNetwork::pump_npsh_required,
+                    "NPSH required at the rated point, m")
+      .def_readonly("pump_position", &PipeNetwork::pump_position, "body frame, m")
+      .def_readonly("boundary_entrance_loss", &PipeNetwork::boundary_entrance_loss)
+      .def_readonly("boundary_exit_loss", &PipeNetwork::boundary_exit_loss)
       .def_readonly("boundary_column_starts", &PipeNetwork::boundary_column_starts)
       .def_readonly("boundary_row_indices", &PipeNetwork::boundary_row_indices)
       .def("node_index", &PipeNetwork::node_index, py::arg("name"))
@@ -209,6 +237,8 @@ void bind_hydraulics(py::module_& m) {
       .def_readwrite("pump_failed", &NetworkInputs::pump_failed)
       .def_readwrite("valve_stuck", &NetworkInputs::valve_stuck)
       .def_readwrite("power_loss", &NetworkInputs::power_loss)
+      .def_readwrite("pump_elevation", &NetworkInputs::pump_elevation,
+                     "per pump: impeller elevation in the earth frame, m")
       .def("check", [](const NetworkInputs& in, const PipeNetwork& n) { check_inputs(n, in); },
            py::arg("network"), "Raise ValueError unless the inputs fit the network.");
 
@@ -257,7 +287,27 @@ void bind_hydraulics(py::module_& m) {
         pump_heads(n, in, x, h);
         return h;
       },
-      py::arg("network"), py::arg("inputs"), py::arg("state"), "Pump heads H(Q, n), m.");
+      py::arg("network"), py::arg("inputs"), py::arg("state"),
+      "Pump heads H_eff(Q, n, h_s), m (the curve less the run-out and cavitation breakdowns).");
+  m.def(
+      "pump_conditions",
+      [](const PipeNetwork& n, const NetworkInputs& in, const Eigen::VectorXd& x) {
+        check_inputs(n, in);
+        check_state(n, x);
+        const int np = n.pump_count();
+        Eigen::VectorXd available(np), required(np), runout(np), cavitating(np);
+        pump_conditions(n, in, x, available, required, runout, cavitating);
+        py::dict out;
+        out["npsh_available"] = available;
+        out["npsh_required"] = required;
+        out["runout"] = runout;
+        out["cavitating"] = cavitating;
+        return out;
+      },
+      py::arg("network"), py::arg("inputs"), py::arg("state"),
+      "Per pump: npsh_available, npsh_required (m), runout and cavitating (1/0), as a dict.");
+  m.def("default_npsh_required", &default_npsh_required, py::arg("rated_flow"),
+        "NPSH_R (m) of the default rule (n √Q_r / S)^(4/3), n = 1450 rpm, S = 165.");
   m.def(
       "boundary_inflows",
       [](const PipeNetwork& n, const Eigen::VectorXd& x) {

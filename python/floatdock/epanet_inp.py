@@ -16,6 +16,11 @@ its minor-loss factor 0.02517) and the Swamee–Jain friction factor that EPANET
 that floatdock solves the network EPANET solves; pass ``friction_law="colebrook_white"`` for the
 implicit formula. A HEAD curve of one point (q, h) is EPANET's H = 4/3 h − (h/3)(Q/q)²; of three
 points, the quadratic through them (EPANET fits A − B Q^C, the same curve when C = 2).
+
+EPANET has neither entrance/exit losses at reservoirs and tanks nor a pump run-out limit or an
+NPSH check, so the network read has none either: its boundary nodes' entrance and exit loss
+coefficients are 0, its pumps' run-out flow is where the curve's head falls to zero (EPANET
+extrapolates its curves that far) and their NPSH required 0 (not checked).
 """
 
 from __future__ import annotations
@@ -164,10 +169,10 @@ def read_epanet_inp(
     for line in r.lines("RESERVOIRS"):
         if len(line.fields) > 2:
             raise r.fail("RESERVOIRS", line, "head patterns are not supported")
-        nodes.append(_core.NodeSpec(line.fields[0], _core.NodeKind.sea_chest))
+        nodes.append(_core.NodeSpec(line.fields[0], _core.NodeKind.sea_chest, 0.0, 0.0))
         heads[line.fields[0]] = r.number("RESERVOIRS", line, 1, "Head")
     for line in r.lines("TANKS"):
-        nodes.append(_core.NodeSpec(line.fields[0], _core.NodeKind.tank))
+        nodes.append(_core.NodeSpec(line.fields[0], _core.NodeKind.tank, 0.0, 0.0))
         heads[line.fields[0]] = r.number("TANKS", line, 1, "Elevation") + r.number(
             "TANKS", line, 2, "InitLevel"
         )
@@ -211,6 +216,12 @@ def read_epanet_inp(
             raise r.fail("PUMPS", line, f"HEAD curve '{curve_id}' is not in [CURVES]")
         h0, a1, a2, rated = _pump_curve(curves[curve_id], r, line)
         s.shutoff_head, s.head_linear, s.head_quadratic, s.rated_flow = h0, a1, a2, rated
+        # No run-out limit (EPANET has none): the curve holds up to its zero-head flow (a curve
+        # that does not fall is the engine's error).
+        if a2 < 0.0 and h0 > 0.0:
+            zero_head = (-a1 - math.sqrt(a1 * a1 - 4.0 * a2 * h0)) / (2.0 * a2)
+            s.max_flow = max(zero_head, 1.001 * rated)
+        s.npsh_required = 0.0
         speeds[s.name] = 1.0
         if "SPEED" in words:
             speeds[s.name] = r.number("PUMPS", line, 3 + words.index("SPEED") + 1, "SPEED")

@@ -58,6 +58,7 @@ def pipe_network(
     friction_law: str = "colebrook_white",
     kinematic_viscosity: float = SEA_WATER_VISCOSITY,
     g: float = 9.80665,
+    density: float = 1025.0,
     closed_link_conductance: float | None = None,
     gate_band: float | None = None,
     regularisation_velocity: float | None = None,
@@ -78,6 +79,8 @@ def pipe_network(
         ν, m²/s (default: sea water at 15 °C).
     g
         Gravity, m/s².
+    density
+        ρ of the water, kg/m³ (the pumps' NPSH available; default sea water).
     closed_link_conductance
         Leak conductance g_leak of a closed link, m²/s (default: the engine's 1e-9).
     gate_band
@@ -101,6 +104,9 @@ def pipe_network(
     options.friction_law = _FRICTION[friction_law]
     options.kinematic_viscosity = kinematic_viscosity
     options.g = g
+    options.density = density
+    options.atmospheric_pressure = network.atmospheric_pressure
+    options.vapour_pressure = network.vapour_pressure
     if closed_link_conductance is not None:
         options.closed_link_conductance = closed_link_conductance
     if gate_band is not None:
@@ -110,13 +116,22 @@ def pipe_network(
     if pump_regularisation_fraction is not None:
         options.pump_regularisation_fraction = pump_regularisation_fraction
     spec.options = options
-    nodes = [_core.NodeSpec(node.name, _NODE_KINDS[node.type]) for node in network.nodes]
+    nodes = [
+        _core.NodeSpec(
+            node.name,
+            _NODE_KINDS[node.type],
+            node.entrance_loss_coefficient,
+            node.exit_loss_coefficient,
+        )
+        for node in network.nodes
+    ]
     links = [_link_spec(link, network) for link in network.links]
     tank_nodes = {node.name for node in network.nodes if node.type == "tank"}
     for hole in holes:
         if hole.tank not in tank_nodes:
             raise ValueError(f"hole '{hole.name}': tank '{hole.tank}' has no tank node")
-        nodes.append(_core.NodeSpec(f"{hole.name}.sea", _core.NodeKind.sea_chest))
+        # The orifice law holds the hole's whole loss: no entrance or exit loss on top.
+        nodes.append(_core.NodeSpec(f"{hole.name}.sea", _core.NodeKind.sea_chest, 0.0, 0.0))
         link = _core.LinkSpec()
         link.name, link.kind = hole.name, _core.LinkKind.orifice
         link.from_node, link.to_node = hole.tank, f"{hole.name}.sea"
@@ -149,6 +164,9 @@ def _link_spec(link: Pipe | Valve | CheckValve | Pump, network: Network) -> _cor
         spec.kind = _core.LinkKind.pump
         spec.shutoff_head, spec.head_linear, spec.head_quadratic = h0, a1, a2
         spec.rated_flow = model.rated_flow
+        spec.max_flow = model.max_flow
+        spec.npsh_required = model.npsh_required
+        spec.position = list(link.position)
     return spec
 
 
@@ -169,7 +187,8 @@ def upright_inputs(
 ) -> _core.NetworkInputs:
     """Network inputs for a dock fixed upright (no heel or trim) at ``draft``.
 
-    Earth-frame elevation of a body point: z_W = z − draft. Boundary heads: a tank node, its
+    Earth-frame elevation of a body point: z_W = z − draft (also the pumps' elevations, for
+    their NPSH available). Boundary heads: a tank node, its
     water level (body z, default: full, the tank top) − draft + its air head (default 0,
     vented); a sea chest or hole, 0 when submerged, else its elevation with outflow factor 0
     (it cannot give water); an outlet, max(z_W, 0). Tank factors: outflow 0 for an empty tank
@@ -238,6 +257,8 @@ def upright_inputs(
     inputs.valve_stuck = [name in stuck for name in model.valve_names]
     inputs.valve_stuck_opening = np.array([stuck.get(name, 90.0) for name in model.valve_names])
     inputs.power_loss = power_loss
+    pumps = {link.name: link for link in network.pumps}
+    inputs.pump_elevation = np.array([pumps[name].position[2] - draft for name in model.pump_names])
     inputs.check(model)
     return inputs
 
@@ -259,9 +280,11 @@ def _by_name(
 class NetworkSolution:
     """A steady network solution (SI units, heads in the earth frame).
 
-    ``link_flow`` (m³/s, + from → to) and ``node_head`` (m) by name; ``pump_flow`` and
-    ``pump_head`` (m) by pump name; ``boundary_inflow`` (m³/s, + into the tank or sea) by
-    boundary node name; the raw ``state`` [Q; h] for warm starts.
+    ``link_flow`` (m³/s, + from → to) and ``node_head`` (m) by name; ``pump_flow``,
+    ``pump_head`` (m), ``pump_npsh_available`` and ``pump_npsh_required`` (m) and the flags
+    ``pump_runout`` and ``pump_cavitating`` (docs/physics.md §6) by pump name;
+    ``boundary_inflow`` (m³/s, + into the tank or sea) by boundary node name; the raw
+    ``state`` [Q; h] for warm starts.
     """
 
     report: _core.SteadyReport
@@ -271,6 +294,10 @@ class NetworkSolution:
     pump_flow: dict[str, float]
     pump_head: dict[str, float]
     boundary_inflow: dict[str, float]
+    pump_npsh_available: dict[str, float]
+    pump_npsh_required: dict[str, float]
+    pump_runout: dict[str, bool]
+    pump_cavitating: dict[str, bool]
 
 
 def solve(
@@ -290,7 +317,13 @@ def solve(
     heads = _core.node_heads(model, inputs, state)
     pump_heads = _core.pump_heads(model, inputs, state)
     inflows = _core.boundary_inflows(model, state)
+    conditions = _core.pump_conditions(model, inputs, state)
     flows = state[: model.link_count]
+    pumps = model.pump_names
+
+    def by_pump(key: str) -> list:
+        return np.asarray(conditions[key]).tolist()
+
     return NetworkSolution(
         report=result.report,
         state=state,
@@ -299,6 +332,10 @@ def solve(
         pump_flow={name: float(flows[model.link_index(name)]) for name in model.pump_names},
         pump_head=dict(zip(model.pump_names, pump_heads.tolist(), strict=True)),
         boundary_inflow=dict(zip(model.boundary_names, inflows.tolist(), strict=True)),
+        pump_npsh_available=dict(zip(pumps, by_pump("npsh_available"), strict=True)),
+        pump_npsh_required=dict(zip(pumps, by_pump("npsh_required"), strict=True)),
+        pump_runout={p: bool(v) for p, v in zip(pumps, by_pump("runout"), strict=True)},
+        pump_cavitating={p: bool(v) for p, v in zip(pumps, by_pump("cavitating"), strict=True)},
     )
 
 

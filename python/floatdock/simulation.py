@@ -176,6 +176,7 @@ def assemble_dock(
         dock.network,
         holes=holes,
         g=g,
+        density=rho,
         closed_link_conductance=CLOSED_LINK_CONDUCTANCE,
         gate_band=GATE_BAND,
         regularisation_velocity=REGULARISATION_VELOCITY,

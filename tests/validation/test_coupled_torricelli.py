@@ -9,8 +9,10 @@ Reference (Torricelli-type equalisation, docs/physics.md §6): the line has no s
 is a quasi-steady Q = √(Δh / R) with Δh = T − z_level (sea-chest head 0, tank head = its level
 in the earth frame) and R = Σ (f L/D + K) / (2 g a²) over the line's pipes and fully open
 valves (Darcy–Weisbach; f by Colebrook–White at the actual Reynolds number, computed here by
-hand from the dock file's data; K(90°) = 0.24 from the valve table; no entry or exit loss, as
-in the network model). With V = μ A z, dΔh/dt = −√(Δh/R)/(μ A), so for constant R
+hand from the dock file's data; K(90°) = 0.24 from the valve table), plus the entrance loss
+where the sea enters the line (the sea chest's K_in = 0.5, on the DN500 flooding valve's bore)
+and the exit loss where it enters the tank (P4C's K_out = 1.0, on the DN300 valve's bore),
+docs/physics.md §6. With V = μ A z, dΔh/dt = −√(Δh/R)/(μ A), so for constant R
 √Δh(t) = √Δh₀ − (t − t₀) / (2 μ A √R)  (Δh^{1/2} falls linearly in time).
 R varies with the friction factor, monotonically between R(Δh₀) at the start and R(Δh_end)
 at the end (Δh_end = T − the level where inflow stops); by comparison of the ODEs the exact
@@ -66,8 +68,12 @@ def colebrook_white(reynolds: float, relative_roughness: float) -> float:
 
 
 def hand_resistance(dock: DockModel, flow: float, g: float) -> float:
-    """R (s²/m⁵) of the line at a flow (m³/s): Σ (f L/D + K) / (2 g a²)."""
+    """R (s²/m⁵) of the line at a flow (m³/s): Σ (f L/D + K) / (2 g a²), with the sea chest's
+    entrance loss on the first link's bore and the tank's exit loss on the last's."""
     links = {link.name: link for link in dock.network.links}
+    chest = dock.network.node(links[LINE[0]].from_node)
+    tank = dock.network.node(links[LINE[-1]].to_node)
+    assert chest.type == "sea_chest" and tank.type == "tank"
     total = 0.0
     for name in LINE:
         link = links[name]
@@ -80,6 +86,10 @@ def hand_resistance(dock: DockModel, flow: float, g: float) -> float:
         else:
             model = dock.network.valve_models[link.model]
             k = model.loss_coefficient[list(model.opening).index(90.0)]
+        if name == LINE[0]:
+            k += chest.entrance_loss_coefficient
+        if name == LINE[-1]:
+            k += tank.exit_loss_coefficient
         total += k / (2.0 * g * area * area)
     return total
 

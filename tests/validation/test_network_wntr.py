@@ -8,6 +8,14 @@ valves at a fixed opening), pumps by a 3-point head curve (EPANET fits H = A −
 (0, 18), (Q_r, 12), (√3 Q_r, 0) give C = 2 exactly, our H = 18 − 6 (Q/Q_r)²) and relative speed
 settings (affinity: H = n² A − B Q² for C = 2, ours with a₁ = 0).
 
+Boundary losses (docs/physics.md §6): ours are the defaults, an entrance loss of 0.5 where the
+water leaves a tank (on the tank valve's bore) and an exit loss of 1.0 where it enters the
+outlet (on the discharge's bore); EPANET has none, so they are given to it as minor losses of
+the same links (the tank valves' TCV settings + 0.5, the discharges' + 1.0): every tank drains
+here, so the flow's direction at each boundary is known and the two laws are the same. The
+pumps' run-out (ours: 1.2 Q_r by default) is set to the curve's last point √3 Q_r, where
+EPANET's data end, and their NPSH check is off (EPANET has none).
+
 Same inputs: EPANET's constants in ours (g = 32.2 ft/s² = 9.81456 m/s², its default viscosity
 1.1e-5 ft²/s = 1.02193e-6 m²/s, hydcoeffs.c), reservoir heads = our boundary heads, and every K
 given to ours multiplied by 0.02517/0.0251734 = 0.999864, because EPANET converts minor-loss
@@ -48,6 +56,7 @@ NU_EPANET = 1.1e-5 * 0.3048**2  # m²/s, EPANET's default kinematic viscosity
 # 0.0251734 (input.c / hydcoeffs.c, g = 32.2 ft/s²): its minor losses are this factor of ours.
 MINOR_FACTOR = 0.02517 / (8.0 / (32.2 * math.pi**2))
 Q_RATED = 2400.0 / 3600.0
+ENTRANCE, EXIT = 0.5, 1.0  # our default boundary losses (tanks → valves, discharges → outlets)
 K_TABLE = {90.0: 0.24, 80.0: 0.52, 70.0: 1.54, 60.0: 3.91, 50.0: 10.8, 45.0: 18.7, 40.0: 32.6}
 
 TANKS = {  # name: (group, head m, valve opening deg)
@@ -112,8 +121,10 @@ def _run_epanet(tmp_path: Path) -> tuple[dict[str, float], dict[str, float]]:
     for g in (1, 2):
         wn.add_reservoir(f"G{g}.outlet", base_head=OUTLET_HEAD[g])
     for name, a, b, d, length, k in _pipes():
+        k += EXIT if b.endswith(".outlet") else 0.0
         wn.add_pipe(name, a, b, length=length, diameter=d, roughness=ROUGHNESS, minor_loss=k)
     for name, a, b, d, k in _valves():
+        k += ENTRANCE if b in TANKS else 0.0
         wn.add_valve(name, a, b, diameter=d, valve_type="TCV", initial_setting=k)
     wn.add_curve("ballast", "HEAD", [(0.0, 18.0), (Q_RATED, 12.0), (math.sqrt(3) * Q_RATED, 0.0)])
     for name, a, b, speed in _pumps():
@@ -133,8 +144,9 @@ def _ours(friction_law: str) -> tuple[dict[str, float], dict[str, float], object
     options.kinematic_viscosity = NU_EPANET
     spec.options = options
     nodes = [_core.NodeSpec(name, _core.NodeKind.junction) for name in _junctions()]
-    nodes += [_core.NodeSpec(tank, _core.NodeKind.tank) for tank in TANKS]
-    nodes += [_core.NodeSpec(f"G{g}.outlet", _core.NodeKind.outlet) for g in (1, 2)]
+    boundary = (ENTRANCE * MINOR_FACTOR, EXIT * MINOR_FACTOR)  # as EPANET converts its K
+    nodes += [_core.NodeSpec(tank, _core.NodeKind.tank, *boundary) for tank in TANKS]
+    nodes += [_core.NodeSpec(f"G{g}.outlet", _core.NodeKind.outlet, *boundary) for g in (1, 2)]
     links = []
     for name, a, b, d, length, k in _pipes():
         s = _core.LinkSpec()
@@ -153,6 +165,7 @@ def _ours(friction_law: str) -> tuple[dict[str, float], dict[str, float], object
         s = _core.LinkSpec()
         s.name, s.kind, s.from_node, s.to_node = name, _core.LinkKind.pump, a, b
         s.shutoff_head, s.head_quadratic, s.rated_flow = 18.0, -6.0 / Q_RATED**2, Q_RATED
+        s.max_flow, s.npsh_required = math.sqrt(3.0) * Q_RATED, 0.0
         links.append(s)
     spec.nodes, spec.links = nodes, links
     net = _core.build_pipe_network(spec)

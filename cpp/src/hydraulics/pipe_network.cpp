@@ -88,6 +88,64 @@ inline void one_sided(double d, double p, double n, double band, double& gamma,
   dgamma = (p - n) * ds / band;
 }
 
+// m(u) of the pump limits: 0 (u ≤ 0), u² (0 < u ≤ 1), 2u − 1 (u > 1); C¹, slope ≤ 2.
+inline void breakdown(double u, double& m, double& dm) {
+  if (u <= 0.0) {
+    m = 0.0;
+    dm = 0.0;
+  } else if (u <= 1.0) {
+    m = u * u;
+    dm = 2.0 * u;
+  } else {
+    m = 2.0 * u - 1.0;
+    dm = 2.0;
+  }
+}
+
+struct PumpEvaluation {
+  double head = 0.0;       // H_eff, m
+  double dhead_dq = 0.0;   // ∂H_eff/∂Q
+  double dhead_dhs = 0.0;  // ∂H_eff/∂h_s (suction head)
+  double npsh_available = 0.0, npsh_required = 0.0;  // m
+  bool runout = false, cavitating = false;
+};
+
+// The pump's head at speed n, flow q, suction head h_s and elevation z_p (the file comment of
+// pipe_network.hpp: the curve, the run-out and the cavitation breakdowns).
+PumpEvaluation evaluate_pump(const NetworkOptions& o, const LinkModel& link, double n, double q,
+                             double h_s, double z_p) {
+  PumpEvaluation e;
+  double phi = 0.0, dphi = 0.0;
+  regularised_square(q, link.q_epsilon, phi, dphi);
+  e.head = n * n * link.shutoff_head + n * link.head_linear * q + link.head_quadratic * phi;
+  e.dhead_dq = n * link.head_linear + link.head_quadratic * dphi;
+  const double rho_g = o.density * o.g;
+  e.npsh_available = (o.atmospheric_pressure - o.vapour_pressure) / rho_g + h_s - z_p;
+  const double flow_ratio = q / link.rated_flow;
+  e.npsh_required = 0.5 * link.npsh_required * (n * n + flow_ratio * flow_ratio);
+  if (!(n > 0.0)) return e;
+  const double scale = n * n * link.shutoff_head;
+  {
+    const double limit = n * link.max_flow;
+    const double width = o.runout_band * limit;
+    double m = 0.0, dm = 0.0;
+    breakdown((q - limit) / width, m, dm);
+    e.head -= scale * m;
+    e.dhead_dq -= scale * dm / width;
+    e.runout = q > limit;
+  }
+  if (link.npsh_required > 0.0) {
+    const double width = o.cavitation_band * link.npsh_required;
+    double m = 0.0, dm = 0.0;
+    breakdown((e.npsh_required - e.npsh_available) / width, m, dm);
+    e.head -= scale * m;
+    e.dhead_dq -= scale * dm / width * link.npsh_required * q / (link.rated_flow * link.rated_flow);
+    e.dhead_dhs += scale * dm / width;  // NPSH_a rises with h_s: the deficit falls
+    e.cavitating = e.npsh_available < e.npsh_required;
+  }
+  return e;
+}
+
 inline double node_head(const PipeNetwork& network, const NetworkInputs& inputs,
                         const Eigen::Ref<const Eigen::VectorXd>& x, int node) {
   const int index = network.node_unknown[node];
@@ -96,9 +154,10 @@ inline double node_head(const PipeNetwork& network, const NetworkInputs& inputs,
 }
 
 struct LinkEvaluation {
-  double r = 0.0;      // residual of the link row
-  double dr_dd = 0.0;  // ∂r/∂(h_from − h_to)
-  double dr_dq = 0.0;  // ∂r/∂Q
+  double r = 0.0;        // residual of the link row
+  double dr_dfrom = 0.0; // ∂r/∂h_from
+  double dr_dto = 0.0;   // ∂r/∂h_to (−∂r/∂h_from but for a cavitating pump)
+  double dr_dq = 0.0;    // ∂r/∂Q
 };
 
 LinkEvaluation evaluate_link(const PipeNetwork& network, const NetworkWorkspace& workspace,
@@ -110,20 +169,24 @@ LinkEvaluation evaluate_link(const PipeNetwork& network, const NetworkWorkspace&
                     node_head(network, inputs, x, link.to);
   LinkEvaluation out;
   if (link.kind == LinkKind::kPump) {
-    const double n = workspace.pump_speed[link.kind_index];
-    double phi = 0.0, dphi = 0.0;
-    regularised_square(q, link.q_epsilon, phi, dphi);
-    out.r = dh + n * n * link.shutoff_head + n * link.head_linear * q + link.head_quadratic * phi;
-    out.dr_dd = 1.0;
-    out.dr_dq = n * link.head_linear + link.head_quadratic * dphi;
+    const PumpEvaluation e = evaluate_pump(
+        network.options, link, workspace.pump_speed[link.kind_index], q,
+        node_head(network, inputs, x, link.from), inputs.pump_elevation[link.kind_index]);
+    out.r = dh + e.head;
+    out.dr_dfrom = 1.0 + e.dhead_dhs;
+    out.dr_dto = -1.0;
+    out.dr_dq = e.dhead_dq;
     return out;
   }
   double resistance = 0.0, dresistance = 0.0;
+  double boundary = 0.0, dboundary = 0.0;  // R_b(Q) and R_b'(Q)
   {
     double phi = 0.0, dphi = 0.0;
     regularised_square(q, link.q_epsilon, phi, dphi);
     resistance = link.minor_resistance * phi;
     dresistance = link.minor_resistance * dphi;
+    boundary = link.boundary_loss * phi + link.boundary_loss_skew * q * q;
+    dboundary = link.boundary_loss * dphi + 2.0 * link.boundary_loss_skew * q;
   }
   if (link.kind == LinkKind::kPipe) {
     const double re = std::abs(q) * link.reynolds_per_flow;
@@ -158,9 +221,11 @@ LinkEvaluation evaluate_link(const PipeNetwork& network, const NetworkWorkspace&
   const double kappa = workspace.link_kappa[l];
   const double open = check * kappa + link.leak_factor;
   const double a = gate * open;
-  out.r = a * d - resistance;
-  out.dr_dd = a + (dgate * open + gate * dcheck * kappa) * d;
-  out.dr_dq = -dresistance;
+  const double driving = d - boundary;  // D − R_b(Q): the head left for the link's own loss
+  out.r = a * driving - resistance;
+  out.dr_dfrom = a + (dgate * open + gate * dcheck * kappa) * driving;
+  out.dr_dto = -out.dr_dfrom;
+  out.dr_dq = -a * dboundary - dresistance;
   return out;
 }
 
@@ -221,6 +286,15 @@ PipeNetwork build_pipe_network(const NetworkSpec& spec) {
   require_option_positive("check_valve_band", o.check_valve_band);
   require_option_positive("gate_band", o.gate_band);
   require_option_positive("closed_link_conductance", o.closed_link_conductance);
+  require_option_positive("density", o.density);
+  require_option_positive("atmospheric_pressure", o.atmospheric_pressure);
+  require_option_positive("runout_band", o.runout_band);
+  require_option_positive("cavitation_band", o.cavitation_band);
+  if (!std::isfinite(o.vapour_pressure) || o.vapour_pressure < 0.0 ||
+      !(o.vapour_pressure < o.atmospheric_pressure)) {
+    throw InputError("network options: vapour_pressure " + format_number(o.vapour_pressure) +
+                     " Pa; expected a value in [0, atmospheric_pressure)");
+  }
   if (spec.nodes.size() < 2) {
     throw InputError("network: " + std::to_string(spec.nodes.size()) +
                      " nodes; expected at least 2");
@@ -245,8 +319,19 @@ PipeNetwork build_pipe_network(const NetworkSpec& spec) {
       net.node_unknown.push_back(static_cast<int>(net.junction_nodes.size()));
       net.junction_nodes.push_back(static_cast<int>(net.node_names.size()) - 1);
     } else {
+      for (const auto& [field, value] :
+           {std::pair<const char*, double>{"entrance_loss_coefficient",
+                                           node.entrance_loss_coefficient},
+            std::pair<const char*, double>{"exit_loss_coefficient", node.exit_loss_coefficient}}) {
+        if (!std::isfinite(value) || value < 0.0) {
+          throw InputError("node '" + node.name + "': " + field + " " + format_number(value) +
+                           "; expected a nonnegative loss coefficient K");
+        }
+      }
       net.node_unknown.push_back(static_cast<int>(net.boundary_nodes.size()));
       net.boundary_nodes.push_back(static_cast<int>(net.node_names.size()) - 1);
+      net.boundary_entrance_loss.push_back(node.entrance_loss_coefficient);
+      net.boundary_exit_loss.push_back(node.exit_loss_coefficient);
     }
   }
   if (net.boundary_nodes.empty()) {
@@ -321,6 +406,12 @@ PipeNetwork build_pipe_network(const NetworkSpec& spec) {
                           "; expected positive values that do not increase as the valve opens");
           }
         }
+        if (th.back() < 0.5 * kPi - 1e-9) {
+          fail_link(s, "valve_opening",
+                    "ends at " + format_number(th.back() * 180.0 / kPi) +
+                        " deg; expected the table to reach 90 deg (fully open): K above the "
+                        "last opening is not extrapolated");
+        }
         link.area = 0.25 * kPi * s.diameter * s.diameter;
         link.minor_resistance = k.back() / (two_g * link.area * link.area);
         link.q_epsilon = o.regularisation_velocity * link.area;
@@ -352,6 +443,20 @@ PipeNetwork build_pipe_network(const NetworkSpec& spec) {
       case LinkKind::kPump: {
         require_link_positive(s, "shutoff_head", s.shutoff_head, "m");
         require_link_positive(s, "rated_flow", s.rated_flow, "m³/s");
+        const double max_flow = s.max_flow.value_or(kDefaultRunoutRatio * s.rated_flow);
+        if (!std::isfinite(max_flow) || !(max_flow > s.rated_flow)) {
+          fail_link(s, "max_flow",
+                    format_number(max_flow) + " m³/s; expected a run-out flow above the rated "
+                    "flow " + format_number(s.rated_flow) + " m³/s");
+        }
+        const double npsh = s.npsh_required.value_or(default_npsh_required(s.rated_flow));
+        if (!std::isfinite(npsh) || npsh < 0.0) {
+          fail_link(s, "npsh_required",
+                    format_number(npsh) + " m; expected a nonnegative NPSH (0: not checked)");
+        }
+        for (double p : s.position) {
+          if (!std::isfinite(p)) fail_link(s, "position", "is not finite");
+        }
         if (!std::isfinite(s.head_linear)) fail_link(s, "head_linear", "is not finite");
         if (!std::isfinite(s.head_quadratic) || !(s.head_quadratic < 0.0)) {
           fail_link(s, "head_quadratic",
@@ -362,9 +467,15 @@ PipeNetwork build_pipe_network(const NetworkSpec& spec) {
         link.head_linear = s.head_linear;
         link.head_quadratic = s.head_quadratic;
         link.q_epsilon = o.pump_regularisation_fraction * s.rated_flow;
+        link.rated_flow = s.rated_flow;
+        link.max_flow = max_flow;
+        link.npsh_required = npsh;
         link.kind_index = net.pump_count();
         net.pump_links.push_back(index);
         net.pump_rated_flow.push_back(s.rated_flow);
+        net.pump_max_flow.push_back(max_flow);
+        net.pump_npsh_required.push_back(npsh);
+        net.pump_position.push_back(s.position);
         break;
       }
       case LinkKind::kOrifice: {
@@ -379,6 +490,19 @@ PipeNetwork build_pipe_network(const NetworkSpec& spec) {
         net.orifice_links.push_back(index);
         net.orifice_nominal_area.push_back(s.area);
         break;
+      }
+    }
+    // Entrance and exit losses where a pipe or valve meets a boundary node (file comment).
+    if (s.kind != LinkKind::kPump && s.kind != LinkKind::kOrifice) {
+      const double per_k = 1.0 / (two_g * link.area * link.area);
+      for (const int end : {link.from, link.to}) {
+        if (net.node_kinds[end] == NodeKind::kJunction) continue;
+        const int b = net.node_unknown[end];
+        const double k_in = net.boundary_entrance_loss[b], k_out = net.boundary_exit_loss[b];
+        // Positive Q leaves the from node (entrance) and enters the to node (exit).
+        const double sign = end == link.to ? 1.0 : -1.0;
+        link.boundary_loss += 0.5 * (k_out + k_in) * per_k;
+        link.boundary_loss_skew += sign * 0.5 * (k_out - k_in) * per_k;
       }
     }
     net.links.push_back(link);
@@ -506,6 +630,8 @@ NetworkInputs default_inputs(const PipeNetwork& network) {
   in.pump_failed.assign(np, false);
   in.valve_stuck.assign(nv, false);
   in.valve_stuck_opening = Eigen::VectorXd::Constant(nv, 0.5 * kPi);
+  in.pump_elevation = Eigen::VectorXd(np);
+  for (int p = 0; p < np; ++p) in.pump_elevation[p] = network.pump_position[p][2];
   return in;
 }
 
@@ -521,6 +647,7 @@ void check_inputs(const PipeNetwork& network, const NetworkInputs& in) {
   check_size("pump_speed", in.pump_speed.size(), np);
   check_size("pump_failed", static_cast<Eigen::Index>(in.pump_failed.size()), np);
   check_size("orifice_area", in.orifice_area.size(), no);
+  check_size("pump_elevation", in.pump_elevation.size(), np);
   const double inf = std::numeric_limits<double>::infinity();
   check_range("boundary_head", in.boundary_head, -inf, inf, "m");
   check_range("outflow_factor", in.outflow_factor, 0.0, 1.0, "");
@@ -529,6 +656,7 @@ void check_inputs(const PipeNetwork& network, const NetworkInputs& in) {
   check_range("valve_stuck_opening", in.valve_stuck_opening, 0.0, 0.5 * kPi + 1e-9, "rad");
   check_range("pump_speed", in.pump_speed, 0.0, 10.0, "");
   check_range("orifice_area", in.orifice_area, 0.0, inf, "m²");
+  check_range("pump_elevation", in.pump_elevation, -inf, inf, "m");
 }
 
 double effective_valve_opening(const NetworkInputs& inputs, int valve) {
@@ -609,12 +737,12 @@ void network_residual_jacobian(const PipeNetwork& network, NetworkWorkspace& wor
     values[network.slot_link_flow[l]] = e.dr_dq;
     const LinkModel& link = network.links[l];
     if (network.slot_link_from[l] >= 0) {
-      values[network.slot_link_from[l]] = e.dr_dd;
+      values[network.slot_link_from[l]] = e.dr_dfrom;
       values[network.slot_from_continuity[l]] = -1.0;
       r[nl + network.node_unknown[link.from]] -= x[l];
     }
     if (network.slot_link_to[l] >= 0) {
-      values[network.slot_link_to[l]] = -e.dr_dd;
+      values[network.slot_link_to[l]] = e.dr_dto;
       values[network.slot_to_continuity[l]] = 1.0;
       r[nl + network.node_unknown[link.to]] += x[l];
     }
@@ -629,8 +757,8 @@ void network_boundary_jacobian(const PipeNetwork& network, NetworkWorkspace& wor
   for (int l = 0; l < network.link_count(); ++l) {
     if (network.boundary_slot_from[l] < 0 && network.boundary_slot_to[l] < 0) continue;
     const LinkEvaluation e = evaluate_link(network, workspace, inputs, x, l);
-    if (network.boundary_slot_from[l] >= 0) values[network.boundary_slot_from[l]] = e.dr_dd;
-    if (network.boundary_slot_to[l] >= 0) values[network.boundary_slot_to[l]] = -e.dr_dd;
+    if (network.boundary_slot_from[l] >= 0) values[network.boundary_slot_from[l]] = e.dr_dfrom;
+    if (network.boundary_slot_to[l] >= 0) values[network.boundary_slot_to[l]] = e.dr_dto;
   }
 }
 
@@ -639,11 +767,34 @@ void pump_heads(const PipeNetwork& network, const NetworkInputs& inputs,
   for (int p = 0; p < network.pump_count(); ++p) {
     const int l = network.pump_links[p];
     const LinkModel& link = network.links[l];
-    const double n = effective_pump_speed(inputs, p);
-    double phi = 0.0, dphi = 0.0;
-    regularised_square(x[l], link.q_epsilon, phi, dphi);
-    heads[p] = n * n * link.shutoff_head + n * link.head_linear * x[l] + link.head_quadratic * phi;
+    heads[p] = evaluate_pump(network.options, link, effective_pump_speed(inputs, p), x[l],
+                             node_head(network, inputs, x, link.from), inputs.pump_elevation[p])
+                   .head;
   }
+}
+
+void pump_conditions(const PipeNetwork& network, const NetworkInputs& inputs,
+                     const Eigen::Ref<const Eigen::VectorXd>& x,
+                     Eigen::Ref<Eigen::VectorXd> npsh_available,
+                     Eigen::Ref<Eigen::VectorXd> npsh_required, Eigen::Ref<Eigen::VectorXd> runout,
+                     Eigen::Ref<Eigen::VectorXd> cavitating) {
+  for (int p = 0; p < network.pump_count(); ++p) {
+    const int l = network.pump_links[p];
+    const LinkModel& link = network.links[l];
+    const PumpEvaluation e =
+        evaluate_pump(network.options, link, effective_pump_speed(inputs, p), x[l],
+                      node_head(network, inputs, x, link.from), inputs.pump_elevation[p]);
+    npsh_available[p] = e.npsh_available;
+    npsh_required[p] = e.npsh_required;
+    runout[p] = e.runout ? 1.0 : 0.0;
+    cavitating[p] = e.cavitating ? 1.0 : 0.0;
+  }
+}
+
+double default_npsh_required(double rated_flow) {
+  return std::pow(kDefaultPumpRpm * std::sqrt(std::max(rated_flow, 0.0)) /
+                      kDefaultSuctionSpecificSpeed,
+                  4.0 / 3.0);
 }
 
 void boundary_inflows(const PipeNetwork& network, const Eigen::Ref<const Eigen::VectorXd>& x,

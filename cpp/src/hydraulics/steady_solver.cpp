@@ -224,6 +224,9 @@ struct SteadySolver::Impl {
       const int i = from_junction[l], j = to_junction[l];
       const double dr_dd = i >= 0 ? values[net.slot_link_from[l]]
                                   : (j >= 0 ? -values[net.slot_link_to[l]] : 0.0);
+      // A cavitating pump's row depends on its suction head beyond h_from − h_to: S is then
+      // not symmetric (the LU path).
+      if (i >= 0 && j >= 0 && values[net.slot_link_to[l]] != -dr_dd) return false;
       const double w = -dr_dd / dr_dq;
       link_dr_dd[l] = dr_dd;
       link_dr_dq[l] = dr_dq;

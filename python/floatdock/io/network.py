@@ -2,7 +2,9 @@
 
 Nodes, links (pipes, valves, check valves, pumps), the valve and pump models they use, and the
 pump groups. Here it is only loaded and checked (unique names, links between known nodes, known
-models, positive sizes); the hydraulics are C++.
+models, positive sizes, valve tables reaching 90°, run-out flows above the rated flow) and the
+defaults are filled in (entrance and exit losses of the boundary nodes, the pumps' run-out flow
+and NPSH required); the hydraulics are C++ (docs/physics.md §6).
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ from floatdock.io.schema import (
     closest,
 )
 from floatdock.io.tanks import Tank
-from floatdock.io.units import ANGLE, DIMENSIONLESS, FLOW_RATE, LENGTH, TIME
+from floatdock.io.units import ANGLE, DIMENSIONLESS, FLOW_RATE, LENGTH, PRESSURE, TIME
 
 Vector3 = tuple[float, float, float]
 
@@ -36,6 +38,36 @@ _POSITIVE_LENGTH = Quantity(LENGTH, "positive")
 _POSITION = Numbers(Quantity(LENGTH), size=3, what="a position [x, y, z]")
 _NODE_NAME = Text(name=True, what="a node name")
 _K = Quantity(DIMENSIONLESS, "nonnegative")
+
+#: Entrance loss K of a boundary node (flow out of it into a pipe or valve): a sharp-edged
+#: inlet flush with the wall (Idelchik diagram 3-1), as the engine's kSharpEntranceLoss.
+ENTRANCE_LOSS = 0.5
+#: Exit loss K of a boundary node (flow from a pipe or valve into it): the velocity head of a
+#: submerged discharge is lost (Borda–Carnot; Idelchik diagram 4-1), kSubmergedExitLoss.
+EXIT_LOSS = 1.0
+#: Default run-out flow of a pump as a multiple of its rated flow: the top of the preferred
+#: operating region, 70–120 % of the best-efficiency flow (ANSI/HI 9.6.3), kDefaultRunoutRatio.
+RUNOUT_RATIO = 1.2
+#: Suction specific speed S = n √Q / NPSH^(3/4) (rpm, m³/s, m) and rotational speed (rpm) of the
+#: default NPSH required (:func:`default_npsh_required`): S = 165, 8,500 in US units, the
+#: Hydraulic Institute's recommended limit (ANSI/HI 9.6.1), at 1450 rpm (four poles, 50 Hz).
+SUCTION_SPECIFIC_SPEED = 165.0
+DEFAULT_PUMP_RPM = 1450.0
+#: Atmospheric pressure on the free surfaces (Pa) and vapour pressure of the water (Pa: fresh
+#: water at 15 °C is 1.705 kPa, IAPWS-IF97; sea water about 2 % lower), for NPSH available.
+ATMOSPHERIC_PRESSURE = 101325.0
+VAPOUR_PRESSURE = 1700.0
+
+
+def default_npsh_required(rated_flow: float) -> float:
+    """NPSH required (m) at the rated point by the default rule: (n √Q_r / S)^(4/3).
+
+    n = :data:`DEFAULT_PUMP_RPM`, S = :data:`SUCTION_SPECIFIC_SPEED`, Q_r in m³/s: the NPSH of
+    an impeller at the Hydraulic Institute's suction-specific-speed limit. A pump's data sheet
+    value (``npsh_required``) should replace it.
+    """
+    return float((DEFAULT_PUMP_RPM * rated_flow**0.5 / SUCTION_SPECIFIC_SPEED) ** (4.0 / 3.0))
+
 
 VALVE_MODEL_TABLE = Table(
     fields=(
@@ -66,8 +98,36 @@ PUMP_MODEL_TABLE = Table(
         Field("rated_flow", Quantity(FLOW_RATE, "positive"), doc="Q_r, m³/s"),
         Field("rated_head", Quantity(LENGTH, "positive"), doc="H_r at Q_r, m"),
         Field("shutoff_head", Quantity(LENGTH, "positive"), doc="H_0 at Q = 0, m"),
+        Field(
+            "max_flow",
+            Quantity(FLOW_RATE, "positive"),
+            required=False,
+            doc="run-out flow Q_max at rated speed, m³/s (> rated_flow; default 1.2 rated_flow)",
+        ),
+        Field(
+            "npsh_required",
+            Quantity(LENGTH, "nonnegative"),
+            required=False,
+            doc="NPSH required at the rated point, m (0: not checked; default "
+            "(1450 √Q_r / 165)^(4/3))",
+        ),
     ),
     what="a pump model table",
+)
+
+_BOUNDARY_LOSSES = (
+    Field(
+        "entrance_loss_coefficient",
+        _K,
+        required=False,
+        doc="K of the flow out of the node into a pipe or valve; default: [network]'s",
+    ),
+    Field(
+        "exit_loss_coefficient",
+        _K,
+        required=False,
+        doc="K of the flow from a pipe or valve into the node; default: [network]'s",
+    ),
 )
 
 NODE_TABLE = Table(
@@ -82,9 +142,10 @@ NODE_TABLE = Table(
                 required=False,
                 doc="suction point, body frame, m; default: the tank's bottom centre",
             ),
+            *_BOUNDARY_LOSSES,
         ),
-        "sea_chest": (Field("position", _POSITION, doc="body frame, m"),),
-        "outlet": (Field("position", _POSITION, doc="body frame, m"),),
+        "sea_chest": (Field("position", _POSITION, doc="body frame, m"), *_BOUNDARY_LOSSES),
+        "outlet": (Field("position", _POSITION, doc="body frame, m"), *_BOUNDARY_LOSSES),
     },
     what="a node table",
 )
@@ -127,7 +188,16 @@ LINK_TABLE = Table(
             _DIAMETER,
             Field("loss_coefficient", _K, required=False, default=0.0, doc="K when open"),
         ),
-        "pump": (Field("model", Text(name=True, what="a [network.pump_model] name")),),
+        "pump": (
+            Field("model", Text(name=True, what="a [network.pump_model] name")),
+            Field(
+                "position",
+                _POSITION,
+                required=False,
+                doc="the impeller's centre, body frame, m (its elevation sets the NPSH "
+                "available); default: the from node's position",
+            ),
+        ),
     },
     what="a link table",
 )
@@ -139,6 +209,34 @@ NETWORK_TABLE = Table(
             Quantity(LENGTH, "nonnegative"),
             required=False,
             doc="default absolute roughness of the pipes, m",
+        ),
+        Field(
+            "entrance_loss_coefficient",
+            _K,
+            required=False,
+            default=ENTRANCE_LOSS,
+            doc="default K of the flow out of a boundary node into a pipe or valve",
+        ),
+        Field(
+            "exit_loss_coefficient",
+            _K,
+            required=False,
+            default=EXIT_LOSS,
+            doc="default K of the flow from a pipe or valve into a boundary node",
+        ),
+        Field(
+            "atmospheric_pressure",
+            Quantity(PRESSURE, "positive"),
+            required=False,
+            default=ATMOSPHERIC_PRESSURE,
+            doc="on the free surfaces, Pa (NPSH available)",
+        ),
+        Field(
+            "vapour_pressure",
+            Quantity(PRESSURE, "nonnegative"),
+            required=False,
+            default=VAPOUR_PRESSURE,
+            doc="of the water, Pa (NPSH available)",
         ),
         Field("valve_model", MapOf(VALVE_MODEL_TABLE), required=False, default={}),
         Field("pump_model", MapOf(PUMP_MODEL_TABLE), required=False, default={}),
@@ -180,12 +278,19 @@ class ValveModel:
 
 @dataclass(frozen=True)
 class PumpModel:
-    """A centrifugal pump: H(Q) = H₀ − (H₀ − H_r)(Q/Q_r)² (m, Q in m³/s)."""
+    """A centrifugal pump: H(Q) = H₀ − (H₀ − H_r)(Q/Q_r)² (m, Q in m³/s) up to its run-out.
+
+    ``max_flow`` is the curve's valid range at rated speed (m³/s; beyond it the engine's head
+    falls steeply, docs/physics.md §6) and ``npsh_required`` the NPSH required at the rated
+    point (m; 0: not checked), both with their defaults filled in.
+    """
 
     name: str
     rated_flow: float
     rated_head: float
     shutoff_head: float
+    max_flow: float
+    npsh_required: float
 
     @property
     def coefficients(self) -> tuple[float, float, float]:
@@ -198,12 +303,16 @@ class PumpModel:
 class Node:
     """A network node: 'junction', 'tank' (named as its tank), 'sea_chest' or 'outlet'.
 
-    ``position`` is in the body frame, m.
+    ``position`` is in the body frame, m. A boundary node (not a junction) has the loss
+    coefficients K of the flow out of it into a pipe or valve (entrance) and into it (exit);
+    a junction has 0 for both (unused).
     """
 
     name: str
     type: str
     position: Vector3
+    entrance_loss_coefficient: float = 0.0
+    exit_loss_coefficient: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -253,12 +362,16 @@ class CheckValve:
 
 @dataclass(frozen=True)
 class Pump:
-    """A pump of a [network.pump_model], delivering from → to."""
+    """A pump of a [network.pump_model], delivering from → to.
+
+    ``position``: the impeller's centre in the body frame (m), by default the from node's.
+    """
 
     name: str
     from_node: str
     to_node: str
     model: str
+    position: Vector3 = (0.0, 0.0, 0.0)
 
     type: ClassVar[str] = "pump"
 
@@ -274,6 +387,8 @@ class Network:
     links: tuple[Link, ...]
     valve_models: Mapping[str, ValveModel]
     pump_models: Mapping[str, PumpModel]
+    atmospheric_pressure: float = ATMOSPHERIC_PRESSURE
+    vapour_pressure: float = VAPOUR_PRESSURE
 
     def node(self, name: str) -> Node:
         """The node of that name (KeyError if none)."""
@@ -334,6 +449,12 @@ def network_from_record(record: Record, tanks: Mapping[str, Tank], hull: HullSpe
             raise model.error(
                 "loss_coefficient", "expected values that do not increase as the valve opens"
             )
+        if model["opening"][-1] < 90.0:
+            raise model.error(
+                "opening",
+                f"ends at {model['opening'][-1]:g} deg; expected the table to reach 90 deg "
+                "(fully open): K above the last opening is not extrapolated",
+            )
         valve_models[name] = ValveModel(
             name, model["opening"], k, model["travel"], model["travel_time"]
         )
@@ -343,26 +464,53 @@ def network_from_record(record: Record, tanks: Mapping[str, Tank], hull: HullSpe
             raise model.error(
                 "shutoff_head", f"expected more than rated_head ({model['rated_head']:g} m)"
             )
+        max_flow = model["max_flow"]
+        if max_flow is None:
+            max_flow = RUNOUT_RATIO * model["rated_flow"]
+        elif max_flow <= model["rated_flow"]:
+            raise model.error(
+                "max_flow",
+                f"expected a run-out flow above rated_flow ({model['rated_flow']:g} m³/s)",
+            )
+        npsh = model["npsh_required"]
+        if npsh is None:
+            npsh = default_npsh_required(model["rated_flow"])
         pump_models[name] = PumpModel(
-            name, model["rated_flow"], model["rated_head"], model["shutoff_head"]
+            name,
+            model["rated_flow"],
+            model["rated_head"],
+            model["shutoff_head"],
+            max_flow,
+            npsh,
         )
 
     seen: dict[str, Record] = {}
     nodes = []
     for item in record["node"]:
         _check_unique(item, seen)
-        nodes.append(_node(item, tanks, hull))
+        nodes.append(_node(item, tanks, hull, record))
     node_names = [node.name for node in nodes]
+    positions = {node.name: node.position for node in nodes}
     links = []
     for item in record["link"]:
         _check_unique(item, seen)
-        links.append(_link(item, node_names, valve_models, pump_models, record))
+        links.append(_link(item, node_names, valve_models, pump_models, record, positions))
     used = {end for link in links for end in (link.from_node, link.to_node)}
     for item, node in zip(record["node"], nodes, strict=True):
         if node.name not in used:
             raise item.error("name", "no link connects this node; expected a connected node")
+    if record["vapour_pressure"] >= record["atmospheric_pressure"]:
+        raise record.error(
+            "vapour_pressure",
+            f"expected less than atmospheric_pressure ({record['atmospheric_pressure']:g} Pa)",
+        )
     return Network(
-        tuple(nodes), tuple(links), MappingProxyType(valve_models), MappingProxyType(pump_models)
+        tuple(nodes),
+        tuple(links),
+        MappingProxyType(valve_models),
+        MappingProxyType(pump_models),
+        record["atmospheric_pressure"],
+        record["vapour_pressure"],
     )
 
 
@@ -376,7 +524,7 @@ def _check_unique(item: Record, seen: dict[str, Record]) -> None:
     seen[name] = item
 
 
-def _node(item: Record, tanks: Mapping[str, Tank], hull: HullSpec) -> Node:
+def _node(item: Record, tanks: Mapping[str, Tank], hull: HullSpec, network: Record) -> Node:
     position = item["position"]
     if item["type"] == "tank":
         tank = tanks.get(item["name"])
@@ -396,7 +544,16 @@ def _node(item: Record, tanks: Mapping[str, Tank], hull: HullSpec) -> Node:
     outside = hull.box_outside(position, position)
     if outside is not None:
         raise item.error("position", f"{outside[1]}; expected a point within the hull")
-    return Node(item["name"], item["type"], position)
+    if item["type"] == "junction":
+        return Node(item["name"], item["type"], position)
+    entrance, exit_ = item["entrance_loss_coefficient"], item["exit_loss_coefficient"]
+    return Node(
+        item["name"],
+        item["type"],
+        position,
+        network["entrance_loss_coefficient"] if entrance is None else entrance,
+        network["exit_loss_coefficient"] if exit_ is None else exit_,
+    )
 
 
 def _box(tank: Tank) -> tuple[tuple[float, float], ...]:
@@ -409,6 +566,7 @@ def _link(
     valve_models: Mapping[str, ValveModel],
     pump_models: Mapping[str, PumpModel],
     network: Record,
+    positions: Mapping[str, Vector3],
 ) -> Link:
     for end in ("from", "to"):
         if item[end] not in node_names:
@@ -439,7 +597,8 @@ def _link(
     if kind == "check_valve":
         return CheckValve(name, a, b, item["diameter"], item["loss_coefficient"])
     _check_model(item, pump_models, "pump_model")
-    return Pump(name, a, b, item["model"])
+    position = item["position"]
+    return Pump(name, a, b, item["model"], positions[a] if position is None else position)
 
 
 def _check_model(item: Record, models: Mapping[str, object], table: str) -> None:

@@ -71,8 +71,10 @@ def figure_pump_curves(ds: xr.Dataset, scenario: Any | None = None) -> Any:
     """Each pump's operating points (flow, head), coloured by time, on its head curve.
 
     The curve H(Q) of the pump's model (dock file) at rated speed, and at the least and the
-    largest speed the pump ran at when those differ from rated; points only while the pump
-    runs (effective speed > 0). Flows in m³/h.
+    largest speed the pump ran at when those differ from rated, with the end of its valid
+    range (the run-out flow ``max_flow`` at rated speed: beyond it the engine's head breaks
+    down, docs/physics.md §6); points only while the pump runs (effective speed > 0). Flows in
+    m³/h.
     """
     scenario = scenario if scenario is not None else scenario_of(ds)
     if scenario is None:
@@ -111,6 +113,9 @@ def figure_pump_curves(ds: xr.Dataset, scenario: Any | None = None) -> Any:
                 )
         ax.plot(
             model.rated_flow * PER_HOUR, model.rated_head, "s", color="tab:red", label="rated point"
+        )
+        ax.axvline(
+            model.max_flow * PER_HOUR, color="tab:orange", linestyle="-.", label="run-out (n = 1)"
         )
         if running.any():
             points = ax.scatter(

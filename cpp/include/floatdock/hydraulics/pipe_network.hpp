@@ -13,7 +13,7 @@
 ///
 /// Rows (size `state_size()`): r = [one per link; one per junction], in the same order:
 /// - link l from node i to node j:  r_l = a_l(D) · D − R_l(Q_l), with
-///     D = h_i − h_j (+ H_pump(Q, n) for a pump),
+///     D = h_i − h_j (+ H_pump(Q, n) for a pump; boundary losses: see below),
 ///     R_l(Q) the link's head-loss law at full opening (m),
 ///     a_l(D) = γ_b,l(D) · (γ_c,l(D) · κ_l + κ_leak,l) ∈ [0, 1] its opening factor, where
 ///     κ_l = R_open/R(θ) is the ratio of the open to the actual resistance (1 for pipes and
@@ -38,7 +38,7 @@
 ///   ch. 1: Δh = K V²/(2g)).
 /// - butterfly valve: R = K_open/(2 g A²) φ(Q), κ(θ) = K_open/K(θ) with K(θ) interpolated in its
 ///   table linearly in ln K between table openings (monotone; Idelchik diagram 9-17 gives such
-///   curves), κ = 1 above the largest table opening, κ = κ(θ₁)(θ/θ₁)⁴ from the smallest table
+///   curves), the table's last opening being π/2 (κ = 1), κ = κ(θ₁)(θ/θ₁)⁴ from the smallest table
 ///   opening θ₁ down to κ(0) = 0 (closed) unless the table has an entry at 0: a cracking
 ///   disc's flow area grows as 1 − cos θ ≈ θ²/2, so κ = (A/A_open)² ∝ θ⁴ and the flow
 ///   Q ∝ √κ ∝ θ² starts smoothly (continuous at θ₁).
@@ -48,12 +48,48 @@
 /// - pump: D = h_i − h_j + H(Q, n), H = n² H₀ + n a₁ Q + a₂ φ(Q) (affinity laws: Karassik et
 ///   al., "Pump Handbook", 4th ed., §2.1; H = H₀ + a₁Q + a₂Q² at n = 1), R = 0. A stopped,
 ///   failed or unpowered pump has n = 0: H = a₂ φ(Q) (a₂ < 0), a passive resistance |a₂|Q|Q|.
+///   A running pump's H is H_eff, limited beyond its run-out flow and by cavitation ("Pump
+///   limits" below).
 /// - orifice / hole: Q = C_d A √(2 g Δh) (Idelchik ch. 4) written as R = φ(Q)/(2 g C_d² A_nom²),
 ///   κ = (A/A_nom)² with A the current hole area (an input, 0 = no hole).
 /// - φ(Q) = Q √(Q² + Q_ε²), the regularised Q|Q| (relative difference (Q_ε/Q)²/2; φ'(0) = Q_ε),
 ///   Q_ε = v_ε A (`regularisation_velocity` v_ε, default 1e-3 m/s; pumps: `pump_regularisation_fraction` (default 1e-6) × rated flow, which
 ///   moves the curve by a₂Q_ε²/2 ≈ 1e-12 m). A closed link's flow is resolved to about the
 ///   solve tolerance / R'(0).
+///
+/// Boundary losses (docs/physics.md §6): where a pipe, valve or check valve meets a boundary
+/// node b (the network's heads are total heads; a boundary node is a reservoir at rest), the
+/// link's head-loss law gains K_b V²/(2g) on the link's own area, with K_b = K_in,b (the
+/// entrance loss: flow out of b into the link; `NodeSpec::entrance_loss_coefficient`, default
+/// 0.5, a sharp-edged flush inlet) or K_out,b (the exit loss: flow from the link into b, whose
+/// velocity head is lost; `exit_loss_coefficient`, default 1.0, a submerged exit), Idelchik
+/// diagrams 3-1 and 4-1; White, "Fluid Mechanics", 7th ed., §6.9. Written smoothly in the flow
+/// direction as R_b(Q) = (K_s φ(Q) + K_d Q²)/(2 g A²), with K_s = (K_out + K_in)/2 and K_d =
+/// ±(K_out − K_in)/2 (+ for flow into b): for |Q| ≫ Q_ε it is K_in or K_out times Q|Q|, and it is
+/// C^∞ and increasing in Q. It enters the link's row as r_l = a_l(D)·(D − R_b(Q)) − R_l(Q), so
+/// D = R_b(Q) + R_l(Q)/a: the boundary loss adds to the valve's K(θ) instead of being scaled by
+/// it, and a closed link still tends to Q = 0. Orifices (C_d already holds the jet's
+/// contraction) and pumps (no bore; their nozzles are in the curve) have none.
+///
+/// Pump limits (docs/physics.md §6). The curve's valid range ends at the run-out flow Q_max
+/// (`LinkSpec::max_flow`; default kDefaultRunoutRatio × rated flow), n Q_max at speed n
+/// (affinity). Beyond it the head falls steeply, by n² H₀ over a further `runout_band` × n Q_max:
+///   H_eff = H(Q, n) − n² H₀ · m((Q − n Q_max)/(β n Q_max)) − n² H₀ · m(w),
+/// with m(u) = 0 (u ≤ 0), u² (0 < u ≤ 1), 2u − 1 (u > 1) (C¹, its slope bounded), so the
+/// flow exceeds n Q_max by at most a few % whatever the system would take. The second term is
+/// the cavitation head breakdown: NPSH available at the pump's inlet (its `from` node, head h_s)
+///   NPSH_a = (p_atm − p_v)/(ρ g) + h_s − z_p
+/// (z_p the pump's elevation in the earth frame, an input; h_s a total head that already holds
+/// every loss upstream of the inlet), NPSH required NPSH_r(Q, n) = NPSH_R (n² + (Q/Q_r)²)/2
+/// (NPSH_R at the rated point, `LinkSpec::npsh_required`; affinity-consistent, rising with
+/// flow, half of NPSH_R at shut-off), and w = (NPSH_r − NPSH_a)/(`cavitation_band` × NPSH_R):
+/// where NPSH_a < NPSH_r the head breaks down and the flow falls until NPSH_a ≈ NPSH_r. A
+/// stopped pump (n = 0) has neither limit. The pump's row then depends on h_s beyond h_s − h_t,
+/// so ∂r/∂h_from ≠ −∂r/∂h_to (the steady solver then factorises the full Jacobian).
+///
+/// Valves: the table must reach π/2 (fully open) — a table that stops short is an error, not
+/// an extrapolation; below its smallest opening θ₁ > 0 the quartic to closed above (an entry
+/// at 0 instead gives the closed valve's finite K: a valve that does not seal).
 ///
 /// Boundary nodes: tank nodes (head = the tank's water level in the earth frame + its air
 /// pressure head; vents: the air head is 0 for a vented tank and is an input otherwise),
@@ -73,6 +109,8 @@
 /// sea chest whose area is set in `orifice_area`.
 
 #include <Eigen/Core>
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -97,10 +135,35 @@ enum class LinkKind {
   kOrifice,     ///< orifice or hole, Q = C_d A √(2 g Δh)
 };
 
+/// Entrance loss coefficient of a sharp-edged inlet flush with the wall of a large reservoir
+/// (Idelchik, "Handbook of Hydraulic Resistance", 3rd ed. 1996, diagram 3-1: 0.5; a well-rounded
+/// bell-mouth 0.03–0.05, a re-entrant pipe up to 1.0).
+inline constexpr double kSharpEntranceLoss = 0.5;
+/// Exit loss coefficient of a submerged discharge into a large reservoir: the velocity head is
+/// lost (Borda–Carnot sudden expansion to rest; Idelchik diagram 4-1; White §6.9: K = 1).
+inline constexpr double kSubmergedExitLoss = 1.0;
+/// Default run-out flow as a multiple of the rated flow: the upper end of the preferred
+/// operating region, 70–120 % of the best-efficiency flow (ANSI/HI 9.6.3-2017), about where a
+/// manufacturer's published curve ends.
+inline constexpr double kDefaultRunoutRatio = 1.2;
+/// Suction specific speed S = n √Q / NPSH^(3/4) (rpm, m³/s, m) of the default NPSH_R: 165,
+/// i.e. 8,500 in US units (rpm, gpm, ft; × 51.64), the Hydraulic Institute's recommended upper
+/// limit for a reliable impeller (ANSI/HI 9.6.1); Karassik et al., "Pump Handbook", §2.1.
+inline constexpr double kDefaultSuctionSpecificSpeed = 165.0;
+/// Rotational speed of the default NPSH_R, rpm: a four-pole motor on 50 Hz.
+inline constexpr double kDefaultPumpRpm = 1450.0;
+/// The default NPSH required at the rated point (m) of a pump of rated flow Q_r (m³/s):
+/// NPSH_R = (n √Q_r / S)^(4/3) with n = kDefaultPumpRpm, S = kDefaultSuctionSpecificSpeed.
+double default_npsh_required(double rated_flow);
+
 /// A node of a network description.
 struct NodeSpec {
   std::string name;                    ///< unique among nodes and links
   NodeKind kind = NodeKind::kJunction; ///< what it is
+  /// Boundary nodes: K of the flow out of the node into a link (≥ 0).
+  double entrance_loss_coefficient = kSharpEntranceLoss;
+  /// Boundary nodes: K of the flow from a link into the node (≥ 0).
+  double exit_loss_coefficient = kSubmergedExitLoss;
 };
 
 /// A link of a network description; only the fields of its kind are used.
@@ -119,6 +182,14 @@ struct LinkSpec {
   double head_linear = 0.0;          ///< pump: a₁, s/m²
   double head_quadratic = 0.0;       ///< pump: a₂, s²/m⁵ (< 0)
   double rated_flow = 0.0;           ///< pump: rated flow, m³/s (> 0), sets Q_ε
+  /// pump: run-out flow Q_max at rated speed, m³/s (> rated flow; default
+  /// kDefaultRunoutRatio × rated flow)
+  std::optional<double> max_flow;
+  /// pump: NPSH required at the rated point, m (≥ 0; 0: no cavitation check; default
+  /// default_npsh_required(rated_flow))
+  std::optional<double> npsh_required;
+  /// pump: the impeller's position (body frame, m), for its elevation (the coupled simulation)
+  std::array<double, 3> position{0.0, 0.0, 0.0};
   double discharge_coefficient = 0.61;  ///< orifice: C_d (> 0; sharp-edged orifice ≈ 0.61)
   double area = 0.0;                 ///< orifice: nominal (largest) area A_nom, m² (> 0)
 };
@@ -133,6 +204,12 @@ struct NetworkOptions {
   double check_valve_band = 0.01;        ///< δ of the check-valve step, m of head
   double gate_band = 0.01;               ///< δ of the boundary in/outflow factors, m of head
   double closed_link_conductance = 1e-9; ///< g_leak of a closed link, m²/s
+  double density = 1025.0;               ///< ρ of the water, kg/m³ (NPSH)
+  double atmospheric_pressure = 101325.0;///< p_atm on the free surfaces, Pa (NPSH)
+  /// p_v, Pa (NPSH): fresh water at 15 °C, 1.705 kPa (IAPWS-IF97); sea water ~2 % lower
+  double vapour_pressure = 1700.0;
+  double runout_band = 0.05;     ///< β: beyond n Q_max the head falls n²H₀ over β n Q_max
+  double cavitation_band = 0.1;  ///< NPSH deficit (× NPSH_R) over which the head falls n²H₀
 };
 
 /// A network description: nodes, links, options. Validated by `build_pipe_network`.
@@ -156,6 +233,13 @@ struct LinkModel {
   double relative_roughness = 0.0;    ///< pipe: ε/D
   double leak_factor = 0.0;           ///< κ_leak = g_leak R'(0)
   double shutoff_head = 0.0, head_linear = 0.0, head_quadratic = 0.0;  ///< pump curve
+  double rated_flow = 0.0;     ///< pump: Q_r, m³/s
+  double max_flow = 0.0;       ///< pump: Q_max, m³/s
+  double npsh_required = 0.0;  ///< pump: NPSH_R, m (0: no cavitation check)
+  /// Boundary losses R_b = boundary_loss φ(Q) + boundary_loss_skew Q² (s²/m⁵): see the file
+  /// comment (0 for links not attached to a boundary node, pumps and orifices).
+  double boundary_loss = 0.0;
+  double boundary_loss_skew = 0.0;  ///< see boundary_loss
   int table_begin = 0;  ///< valve: first entry in PipeNetwork::valve_table_*
   int table_end = 0;    ///< valve: one past the last
 };
@@ -179,6 +263,11 @@ struct PipeNetwork {
   std::vector<double> valve_table_kappa;    ///< K_open/K at each table opening
   std::vector<double> orifice_nominal_area; ///< A_nom per orifice, m²
   std::vector<double> pump_rated_flow;      ///< per pump, m³/s
+  std::vector<double> pump_max_flow;        ///< per pump: run-out flow at rated speed, m³/s
+  std::vector<double> pump_npsh_required;   ///< per pump: NPSH_R at the rated point, m
+  std::vector<std::array<double, 3>> pump_position;  ///< per pump, body frame, m
+  std::vector<double> boundary_entrance_loss;  ///< per boundary node: K_in
+  std::vector<double> boundary_exit_loss;      ///< per boundary node: K_out
 
   // Jacobian pattern (CSC over the state columns) and the slot of each entry.
   std::vector<int> column_starts;  ///< size state_size() + 1
@@ -215,7 +304,8 @@ struct PipeNetwork {
 /// the value and what was expected: duplicate names, links to unknown nodes, a link from a node
 /// to itself, dangling (unconnected) nodes, a network without a boundary node, non-positive
 /// diameters/lengths/areas, negative roughness or K, bad valve tables, pump curves that do not
-/// fall (a₂ ≥ 0), non-finite numbers, bad options.
+/// fall (a₂ ≥ 0), run-out flows not above the rated flow, negative NPSH or boundary K, valve
+/// tables that do not reach π/2, non-finite numbers, bad options.
 PipeNetwork build_pipe_network(const NetworkSpec& spec);
 
 /// Inputs of one evaluation; sizes from the model (see `default_inputs`).
@@ -230,10 +320,13 @@ struct NetworkInputs {
   std::vector<bool> valve_stuck;   ///< per valve: stuck at `valve_stuck_opening`
   Eigen::VectorXd valve_stuck_opening;  ///< per valve, rad (used where stuck)
   bool power_loss = false;         ///< all pumps stopped
+  /// per pump: elevation z_p of the impeller in the earth frame (the frame of the heads), m
+  Eigen::VectorXd pump_elevation;
 };
 
 /// Inputs sized for `network`: heads 0, factors 1, valves fully open (π/2), pumps at n = 1,
-/// orifices at their nominal area, no malfunction.
+/// orifices at their nominal area, no malfunction, pump elevations = their positions' z (a
+/// body frame that is the earth frame).
 NetworkInputs default_inputs(const PipeNetwork& network);
 
 /// Throws InputError unless every input has the model's size, is finite and in range
@@ -279,9 +372,19 @@ void network_boundary_jacobian(const PipeNetwork& network, NetworkWorkspace& wor
                                const Eigen::Ref<const Eigen::VectorXd>& x,
                                Eigen::Ref<Eigen::VectorXd> values);
 
-/// Pump heads H(Q, n) at the state, m, per pump.
+/// Pump heads H_eff(Q, n, h_s) at the state (the curve less the run-out and cavitation
+/// breakdowns: the head the pump gives, h_to − h_from at a solution), m, per pump.
 void pump_heads(const PipeNetwork& network, const NetworkInputs& inputs,
                 const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> heads);
+
+/// Per pump at the state: NPSH available and required (m; see the file comment), and the
+/// limits' flags (1 or 0): `runout` where a running pump's flow exceeds n Q_max, `cavitating`
+/// where a running pump (with NPSH_R > 0) has NPSH_a < NPSH_r. Allocates nothing.
+void pump_conditions(const PipeNetwork& network, const NetworkInputs& inputs,
+                     const Eigen::Ref<const Eigen::VectorXd>& x,
+                     Eigen::Ref<Eigen::VectorXd> npsh_available,
+                     Eigen::Ref<Eigen::VectorXd> npsh_required, Eigen::Ref<Eigen::VectorXd> runout,
+                     Eigen::Ref<Eigen::VectorXd> cavitating);
 
 /// Net inflow Σ Q into each boundary node (m³/s, + into the tank / sea), per boundary node.
 /// Linear in x: the tank volume rates V̇ of the coupled DAE.

@@ -8,7 +8,9 @@
 ///
 /// Linear algebra: the Jacobian has the block form J = [D B; C 0] (rows: links, junctions;
 /// columns: flows, heads) with D = diag(∂r_l/∂Q_l) and C the ±1 incidence of the continuity
-/// rows. When every ∂r_l/∂Q_l < 0 (always, except a pump on a rising part of its curve), the
+/// rows. When every ∂r_l/∂Q_l < 0 (always, except a pump on a rising part of its curve) and
+/// every link row depends on its heads through h_from − h_to alone (always, except a
+/// cavitating pump, whose head also depends on its suction head), the
 /// flows are eliminated and the heads solve the Schur complement S = C D⁻¹ B, a weighted graph
 /// Laplacian of the junctions, symmetric positive definite (the "global gradient algorithm",
 /// Todini & Pilati 1988, as in EPANET: Rossman 2000, §D), by a sparse LDLᵀ whose pattern and

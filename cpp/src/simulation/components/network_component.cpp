@@ -89,6 +89,11 @@ void NetworkComponent::prepare_inputs(const CouplingContext& c,
       in.inflow_factor[b] = 1.0;
     }
   }
+  // The pumps' elevations in the earth frame (their NPSH available: the pump_npsh outputs).
+  for (int k = 0; k < net.pump_count(); ++k) {
+    const auto& q = net.pump_position[static_cast<std::size_t>(k)];
+    in.pump_elevation[k] = (c.dock->R_WB * Eigen::Vector3d(q[0], q[1], q[2])).z() + p.z();
+  }
 }
 
 void NetworkComponent::publish_flows(CouplingContext& c) {
@@ -233,6 +238,14 @@ void NetworkComponent::declare_outputs(OutputCatalog& catalog) {
   catalog.vector("pump_speed", "pump", pumps, "1", "effective relative pump speed",
                  "0 stopped, 1 rated");
   catalog.vector("pump_running", "pump", pumps, "bool", "pump running (effective speed > 0)");
+  catalog.vector("pump_npsh_available", "pump", pumps, "m",
+                 "net positive suction head available at the pump's inlet");
+  catalog.vector("pump_npsh_required", "pump", pumps, "m",
+                 "net positive suction head the pump requires at its flow and speed");
+  catalog.vector("pump_cavitating", "pump", pumps, "bool",
+                 "pump cavitating (NPSH available below required: its head breaks down)");
+  catalog.vector("pump_runout", "pump", pumps, "bool",
+                 "run-out limit active (flow beyond the curve's valid range, speed × max_flow)");
   out_link_ = catalog.vector("link_flow", "link", net.link_count(), "m3/s",
                              "flow through the pipe-network link");
   out_sea_ = catalog.scalar("water_from_sea", "m3",
@@ -251,6 +264,10 @@ void NetworkComponent::outputs(CouplingContext& /*c*/, const Eigen::Ref<const Ei
     frame[out_pump_ + 2 * pumps + k] = speed;
     frame[out_pump_ + 3 * pumps + k] = speed > 0.0 ? 1.0 : 0.0;
   }
+  hydraulics::pump_conditions(net, inputs_, x_, frame.segment(out_pump_ + 4 * pumps, pumps),
+                              frame.segment(out_pump_ + 5 * pumps, pumps),
+                              frame.segment(out_pump_ + 7 * pumps, pumps),
+                              frame.segment(out_pump_ + 6 * pumps, pumps));
   frame[out_sea_] = y[offset()];
 }
 

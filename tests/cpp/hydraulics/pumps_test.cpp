@@ -1,0 +1,558 @@
+// Where the network meets its limits (pipe_network.hpp, docs/physics.md §6): the boundary
+// nodes' entrance and exit losses, the pumps' run-out and NPSH (cavitation) limits, and the
+// valves' K over their whole opening range, each against a closed form on a small network;
+// the analytic Jacobian of the new terms against central differences; the schema errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "floatdock/core/errors.hpp"
+#include "floatdock/hydraulics/pipe_network.hpp"
+#include "floatdock/hydraulics/steady_solver.hpp"
+
+namespace floatdock::hydraulics {
+namespace {
+
+constexpr double kPi = 3.141592653589793;
+constexpr double kG = 9.80665;
+constexpr double kRated = 2400.0 / 3600.0;  // FD150's ballast pump, m³/s
+
+NodeSpec node(const std::string& name, NodeKind kind = NodeKind::kJunction) {
+  return {name, kind};
+}
+NodeSpec boundary(const std::string& name, NodeKind kind, double entrance, double exit) {
+  NodeSpec s{name, kind};
+  s.entrance_loss_coefficient = entrance;
+  s.exit_loss_coefficient = exit;
+  return s;
+}
+LinkSpec butterfly(const std::string& name, const std::string& a, const std::string& b,
+                   double d) {
+  LinkSpec s;
+  s.name = name;
+  s.kind = LinkKind::kValve;
+  s.from = a;
+  s.to = b;
+  s.diameter = d;
+  for (double deg : {20.0, 30.0, 40.0, 45.0, 50.0, 60.0, 70.0, 80.0, 90.0}) {
+    s.valve_opening.push_back(deg * kPi / 180.0);
+  }
+  s.valve_loss_coefficient = {751, 118, 32.6, 18.7, 10.8, 3.91, 1.54, 0.52, 0.24};
+  return s;
+}
+LinkSpec check_valve(const std::string& name, const std::string& a, const std::string& b,
+                     double d, double k) {
+  LinkSpec s;
+  s.name = name;
+  s.kind = LinkKind::kCheckValve;
+  s.from = a;
+  s.to = b;
+  s.diameter = d;
+  s.loss_coefficient = k;
+  return s;
+}
+LinkSpec pipe(const std::string& name, const std::string& a, const std::string& b, double d,
+              double l, double k = 0.0) {
+  LinkSpec s;
+  s.name = name;
+  s.kind = LinkKind::kPipe;
+  s.from = a;
+  s.to = b;
+  s.diameter = d;
+  s.length = l;
+  s.roughness = 1e-4;
+  s.loss_coefficient = k;
+  return s;
+}
+// H = 18 − 6 (Q/Q_r)², run-out 0.8 m³/s (1.2 Q_r, the default) unless given; NPSH_R as given.
+LinkSpec pump(const std::string& name, const std::string& a, const std::string& b,
+              double npsh_required, double max_flow = 1.2 * kRated) {
+  LinkSpec s;
+  s.name = name;
+  s.kind = LinkKind::kPump;
+  s.from = a;
+  s.to = b;
+  s.shutoff_head = 18.0;
+  s.rated_flow = kRated;
+  s.head_quadratic = -6.0 / (kRated * kRated);
+  s.max_flow = max_flow;
+  s.npsh_required = npsh_required;
+  return s;
+}
+
+SteadySolution solve(const PipeNetwork& net, const NetworkInputs& in) {
+  SteadySolution s = solve_steady(net, in);
+  EXPECT_EQ(s.report.status, SteadyStatus::kConverged) << s.report.message;
+  return s;
+}
+
+// A root of a x² + b x + c = 0 (a ≠ 0) in [low, high], NaN when there is none.
+double root_in(double a, double b, double c, double low, double high) {
+  const double d = std::sqrt(b * b - 4.0 * a * c);
+  for (double x : {(-b + d) / (2.0 * a), (-b - d) / (2.0 * a)}) {
+    if (x >= low && x <= high) return x;
+  }
+  return std::nan("");
+}
+
+struct Conditions {
+  double npsh_available, npsh_required, runout, cavitating;
+};
+Conditions conditions(const PipeNetwork& net, const NetworkInputs& in, const Eigen::VectorXd& x,
+                      int p = 0) {
+  const int np = net.pump_count();
+  Eigen::VectorXd a(np), r(np), ro(np), c(np);
+  pump_conditions(net, in, x, a, r, ro, c);
+  return {a[p], r[p], ro[p], c[p]};
+}
+
+// --- entrance and exit losses ------------------------------------------------------------------
+
+TEST(BoundaryLosses, EntranceOrExitByTheFlowsDirection) {
+  // A DN300 valve between a tank A (K_in 0.5, K_out 1.0) and a sea chest B (K_in 0.8,
+  // K_out 0.9), Δh = 3 m either way. Closed form (Bernoulli between two reservoirs at rest):
+  // Δh = (K_in(upstream) + K(θ) + K_out(downstream)) V²/(2g). Forward A → B: 0.5 + K + 0.9;
+  // backward B → A: 0.8 + K + 1.0; at 45° (K 18.7) the boundary losses add to K(θ), they are
+  // not scaled by the opening. Tolerance 1e-7 relative: the regularised Q|Q| moves Q by
+  // (v_ε/v)²/4 < 1e-7 (v_ε 1e-3 m/s, v > 1 m/s).
+  NetworkSpec spec;
+  spec.nodes = {boundary("A", NodeKind::kTank, 0.5, 1.0),
+                boundary("B", NodeKind::kSeaChest, 0.8, 0.9)};
+  spec.links = {butterfly("v", "A", "B", 0.3)};
+  const PipeNetwork net = build_pipe_network(spec);
+  const double area = 0.25 * kPi * 0.09;
+  NetworkInputs in = default_inputs(net);
+  for (auto [deg, k] : std::vector<std::pair<double, double>>{{90.0, 0.24}, {45.0, 18.7}}) {
+    in.valve_opening << deg * kPi / 180.0;
+    in.boundary_head << 3.0, 0.0;
+    const double forward = area * std::sqrt(2.0 * kG * 3.0 / (0.5 + k + 0.9));
+    EXPECT_NEAR(solve(net, in).state[0], forward, 1e-7 * forward) << deg;
+    in.boundary_head << 0.0, 3.0;
+    const double backward = area * std::sqrt(2.0 * kG * 3.0 / (0.8 + k + 1.0));
+    EXPECT_NEAR(solve(net, in).state[0], -backward, 1e-7 * backward) << deg;
+  }
+  // K = 0 at both nodes: the valve's own K alone (the model before the boundary losses).
+  spec.nodes = {boundary("A", NodeKind::kTank, 0.0, 0.0),
+                boundary("B", NodeKind::kSeaChest, 0.0, 0.0)};
+  const PipeNetwork bare = build_pipe_network(spec);
+  NetworkInputs bare_in = default_inputs(bare);
+  bare_in.boundary_head << 3.0, 0.0;
+  const double valve_only = area * std::sqrt(2.0 * kG * 3.0 / 0.24);
+  EXPECT_NEAR(solve(bare, bare_in).state[0], valve_only, 1e-7 * valve_only);
+}
+
+TEST(BoundaryLosses, DefaultsAreASharpEntranceAndASubmergedExit) {
+  const NodeSpec n{"T", NodeKind::kTank};
+  EXPECT_EQ(n.entrance_loss_coefficient, 0.5);
+  EXPECT_EQ(n.exit_loss_coefficient, 1.0);
+  // A check valve (K 1.2) from a tank to an outlet: K_total = 0.5 + 1.2 + 1.0 = 2.7.
+  NetworkSpec spec;
+  spec.nodes = {node("T", NodeKind::kTank), node("O", NodeKind::kOutlet)};
+  spec.links = {check_valve("nrv", "T", "O", 0.5, 1.2)};
+  const PipeNetwork net = build_pipe_network(spec);
+  NetworkInputs in = default_inputs(net);
+  in.boundary_head << 2.0, 0.0;
+  const double area = 0.25 * kPi * 0.25;
+  const double q = area * std::sqrt(2.0 * kG * 2.0 / 2.7);
+  EXPECT_NEAR(solve(net, in).state[0], q, 1e-7 * q);
+  EXPECT_EQ(net.boundary_entrance_loss, (std::vector<double>{0.5, 0.5}));
+  EXPECT_EQ(net.boundary_exit_loss, (std::vector<double>{1.0, 1.0}));
+}
+
+// --- run-out -----------------------------------------------------------------------------------
+
+// The flow of a pump alone between a tank (head 0) and an outlet (head h_o): H_eff(Q) = h_o.
+// Closed form of H_eff = n²H₀ − 6 (Q/Q_r)² − n²H₀ m(u), u = (Q − nQ_m)/(β n Q_m): with
+// Q = nQ_m (1 + βu) and k = nQ_m/Q_r, the quadratic piece m = u² gives
+//   (6k²β² + n²H₀) u² + 12k²β u + 6k² − n²H₀ + h_o = 0,
+// the linear piece m = 2u − 1
+//   6k²β² u² + (12k²β + 2n²H₀) u + 6k² − 2n²H₀ + h_o = 0.
+double runout_flow(double n, double h_o, double q_max, double beta) {
+  const double h0 = 18.0 * n * n, k = n * q_max / kRated;
+  double u = root_in(6 * k * k * beta * beta + h0, 12 * k * k * beta, 6 * k * k - h0 + h_o, 0.0,
+                     1.0);
+  if (std::isnan(u)) {
+    u = root_in(6 * k * k * beta * beta, 12 * k * k * beta + 2 * h0, 6 * k * k - 2 * h0 + h_o,
+                1.0, 1e6);
+  }
+  EXPECT_TRUE(std::isfinite(u)) << n << " " << h_o;
+  return n * q_max * (1.0 + beta * u);
+}
+
+TEST(Runout, FlowBeyondTheCurvesRangeIsLimited) {
+  // Reference: the closed form above. The parabola alone would run out to Q_r √((18 − h_o)/6):
+  // 1.31 m³/s at h_o = −5 m (the sea below the tank: gravity helps). With the limit the flow
+  // stays within (1 + β) n Q_max while the head surplus at n Q_max is below n² H₀ (the
+  // quadratic piece), and the run-out flag is set. Tolerance 1e-9 relative (Q_ε = 1e-6 Q_r
+  // moves the curve by a₂ Q_ε²/2 ≈ 1e-11 m).
+  NetworkSpec spec;
+  spec.nodes = {node("T", NodeKind::kTank), node("O", NodeKind::kOutlet)};
+  spec.links = {pump("p", "T", "O", 0.0)};
+  const PipeNetwork net = build_pipe_network(spec);
+  EXPECT_NEAR(net.pump_max_flow[0], 0.8, 1e-12);  // the default, 1.2 × rated
+  const double beta = net.options.runout_band;
+  for (double n : {1.0, 0.8}) {
+    for (double h_o : {-5.0, -40.0, 5.0}) {
+      NetworkInputs in = default_inputs(net);
+      in.boundary_head << 0.0, h_o;
+      in.pump_speed << n;
+      const SteadySolution s = solve(net, in);
+      const double q = runout_flow(n, h_o, 0.8, beta);
+      EXPECT_NEAR(s.state[0], q, 1e-9 * q) << n << " " << h_o;
+      EXPECT_GT(s.state[0], n * 0.8);
+      const double unlimited = kRated * std::sqrt((18.0 * n * n - h_o) / 6.0);
+      EXPECT_LT(s.state[0], unlimited);
+      const double k = n * 0.8 / kRated;
+      if (h_o >= -6.0 * k * k * (1.0 + beta) * (1.0 + beta)) {
+        // the quadratic piece (u ≤ 1): within the band
+        EXPECT_LT(s.state[0], (1.0 + beta) * n * 0.8) << n << " " << h_o;
+      }
+      EXPECT_EQ(conditions(net, in, s.state).runout, 1.0);
+      Eigen::VectorXd heads(1);
+      pump_heads(net, in, s.state, heads);
+      EXPECT_NEAR(heads[0], h_o, 1e-9);  // the head the pump gives: h_O − h_T
+    }
+  }
+  // Within the range: on the parabola, no flag (h_o = 12 m: Q = Q_r).
+  NetworkInputs in = default_inputs(net);
+  in.boundary_head << 0.0, 12.0;
+  const SteadySolution s = solve(net, in);
+  EXPECT_NEAR(s.state[0], kRated, 1e-9);
+  EXPECT_EQ(conditions(net, in, s.state).runout, 0.0);
+  // A stopped pump has no run-out: the passive resistance |a₂|Q|Q| of the curve,
+  // Q = Q_r √(5/6) at 5 m of gravity head.
+  in.boundary_head << 0.0, -5.0;
+  in.pump_speed << 0.0;
+  const SteadySolution stopped = solve(net, in);
+  EXPECT_NEAR(stopped.state[0], kRated * std::sqrt(5.0 / 6.0), 1e-8);
+  EXPECT_EQ(conditions(net, in, stopped.state).runout, 0.0);
+}
+
+TEST(Runout, MaxFlowFromTheSpec) {
+  NetworkSpec spec;
+  spec.nodes = {node("T", NodeKind::kTank), node("O", NodeKind::kOutlet)};
+  spec.links = {pump("p", "T", "O", 0.0, 0.9)};
+  const PipeNetwork net = build_pipe_network(spec);
+  NetworkInputs in = default_inputs(net);
+  in.boundary_head << 0.0, -5.0;
+  const double q = runout_flow(1.0, -5.0, 0.9, net.options.runout_band);
+  EXPECT_NEAR(solve(net, in).state[0], q, 1e-9 * q);
+}
+
+// --- NPSH --------------------------------------------------------------------------------------
+
+// (p_atm − p_v)/(ρ g) with the default options.
+double atmospheric_margin(const NetworkOptions& o) {
+  return (o.atmospheric_pressure - o.vapour_pressure) / (o.density * o.g);
+}
+
+TEST(Npsh, CavitationLimitsTheFlowToWhereNpshAvailableMeetsRequired) {
+  // A pump drawing straight from a tank (head h_T = 0; no line, so NPSH_a = A + h_T − z_p,
+  // A = (p_atm − p_v)/(ρg) = 9.91 m) set z_p = 3 m above the tank's surface, delivering to an
+  // outlet at head 0; NPSH_R = 8 m; the run-out far away (2 m³/s). Without cavitation it would
+  // run at x = (Q/Q_r)² = 3. NPSH_r = 8 (n² + x)/2 reaches NPSH_a at x* = 2 NPSH_a/8 − n²; the
+  // head then breaks down, H_eff = n²H₀ − 6x − n²H₀ w², w = (NPSH_r − NPSH_a)/(0.1 NPSH_R) =
+  // α x + w₀, α = 1/(2·0.1), w₀ = (NPSH_R n²/2 − NPSH_a)/(0.1 NPSH_R): a quadratic in x,
+  //   −n²H₀ α² x² − (6 + 2 n²H₀ α w₀) x + n²H₀ (1 − w₀²) − h_o = 0,
+  // taken on the piece 0 < w ≤ 1. The flow sits just above the cavitation limit: NPSH_r −
+  // NPSH_a = 0.1 NPSH_R w ≤ 0.8 m. Tolerance 1e-9 relative.
+  NetworkSpec spec;
+  spec.nodes = {node("T", NodeKind::kTank), node("O", NodeKind::kOutlet)};
+  spec.links = {pump("p", "T", "O", 8.0, 2.0)};
+  const PipeNetwork net = build_pipe_network(spec);
+  const double margin = atmospheric_margin(net.options);
+  EXPECT_NEAR(margin, (101325.0 - 1700.0) / (1025.0 * kG), 1e-12);
+  const double c = net.options.cavitation_band;
+  for (double n : {1.0, 0.9}) {
+    NetworkInputs in = default_inputs(net);
+    in.boundary_head << 0.0, 0.0;
+    in.pump_speed << n;
+    in.pump_elevation << 3.0;
+    const double available = margin - 3.0;
+    const double h0 = 18.0 * n * n, alpha = 1.0 / (2.0 * c);
+    const double w0 = (8.0 * n * n / 2.0 - available) / (c * 8.0);
+    const double x_star = 2.0 * available / 8.0 - n * n;
+    const double x = root_in(-h0 * alpha * alpha, -(6.0 + 2.0 * h0 * alpha * w0),
+                             h0 * (1.0 - w0 * w0), x_star, x_star + 1.0 / alpha);
+    ASSERT_TRUE(std::isfinite(x)) << n;
+    const SteadySolution s = solve(net, in);
+    const double q = kRated * std::sqrt(x);
+    EXPECT_NEAR(s.state[0], q, 1e-9 * q) << n;
+    const Conditions k = conditions(net, in, s.state);
+    EXPECT_NEAR(k.npsh_available, available, 1e-12);
+    EXPECT_NEAR(k.npsh_required, 8.0 * (n * n + x) / 2.0, 1e-8);
+    EXPECT_GT(k.npsh_required, k.npsh_available);
+    EXPECT_LE(k.npsh_required - k.npsh_available, 0.1 * 8.0);
+    EXPECT_EQ(k.cavitating, 1.0);
+    EXPECT_EQ(k.runout, 0.0);
+    EXPECT_LT(s.state[0], kRated * std::sqrt(18.0 * n * n / 6.0));  // less than uncavitated
+  }
+  // The pump 8 m below the tank's surface (a flooded suction): NPSH_a = 17.9 m exceeds
+  // NPSH_r = 8 (1 + 3)/2 = 16 m at its uncavitated point, so it runs on its curve, x = 3.
+  NetworkInputs in = default_inputs(net);
+  in.boundary_head << 0.0, 0.0;
+  in.pump_elevation << -8.0;
+  const SteadySolution s = solve(net, in);
+  EXPECT_NEAR(s.state[0], kRated * std::sqrt(3.0), 1e-9);
+  EXPECT_EQ(conditions(net, in, s.state).cavitating, 0.0);
+}
+
+TEST(Npsh, SuctionLineLossesLowerTheNpshAvailable) {
+  // Tank (head h_T = 1 m) → DN300 check valve (K 1.3, entrance 0.5) → junction S → pump
+  // (z_p = 0, NPSH_R 6 m) → outlet at head 2 m. The suction head h_S = h_T − k_s x with
+  // k_s = 1.8 Q_r²/(2gA²), x = (Q/Q_r)², so NPSH_a = A + h_T − z_p − k_s x and the pump row
+  // h_S − h_O + H_eff = 0 reads n²H₀ − 6x − n²H₀ w² = h_O − h_T + k_s x with
+  // w = ((6/2)(n² + x) − A − h_T + z_p + k_s x)/(0.1·6) = α x + w₀: a quadratic in x again.
+  // The pump row depends on h_S beyond h_S − h_O (its NPSH): the solver takes its LU path.
+  NetworkSpec spec;
+  spec.nodes = {node("T", NodeKind::kTank), node("S"), node("O", NodeKind::kOutlet)};
+  spec.links = {check_valve("cv", "T", "S", 0.3, 1.3), pump("p", "S", "O", 6.0, 2.0)};
+  const PipeNetwork net = build_pipe_network(spec);
+  NetworkInputs in = default_inputs(net);
+  in.boundary_head << 1.0, 2.0;
+  in.pump_elevation << 0.0;
+  const double area = 0.25 * kPi * 0.09;
+  const double ks = 1.8 * kRated * kRated / (2.0 * kG * area * area);
+  const double a0 = atmospheric_margin(net.options) + 1.0;  // A + h_T − z_p
+  const double c = net.options.cavitation_band, h0 = 18.0;
+  const double alpha = (3.0 + ks) / (c * 6.0), w0 = (3.0 - a0) / (c * 6.0);
+  const double x_star = -w0 / alpha;
+  const double x = root_in(-h0 * alpha * alpha, -(6.0 + ks + 2.0 * h0 * alpha * w0),
+                           h0 * (1.0 - w0 * w0) - 1.0, x_star, x_star + 1.0 / alpha);
+  ASSERT_TRUE(std::isfinite(x));
+  const SteadySolution s = solve(net, in);
+  const double q = kRated * std::sqrt(x);
+  EXPECT_NEAR(s.state[0], q, 1e-7 * q);
+  EXPECT_NEAR(s.state[1], q, 1e-7 * q);
+  EXPECT_NEAR(s.state[2], 1.0 - ks * x, 1e-7);  // h_S
+  const Conditions k = conditions(net, in, s.state);
+  EXPECT_NEAR(k.npsh_available, a0 - ks * x, 1e-7);
+  EXPECT_EQ(k.cavitating, 1.0);
+}
+
+TEST(Npsh, DefaultRuleAndOptions) {
+  // NPSH_R = (n √Q_r / S)^(4/3), n = 1450 rpm, S = 165 (rpm, m³/s, m): 13.8 m for FD150's pump.
+  const double expected = std::pow(1450.0 * std::sqrt(kRated) / 165.0, 4.0 / 3.0);
+  EXPECT_NEAR(default_npsh_required(kRated), expected, 1e-12 * expected);
+  EXPECT_NEAR(expected, 13.8, 0.05);
+  NetworkSpec spec;
+  spec.nodes = {node("T", NodeKind::kTank), node("O", NodeKind::kOutlet)};
+  LinkSpec p = pump("p", "T", "O", 0.0);
+  p.npsh_required.reset();
+  p.max_flow.reset();
+  p.position = {1.0, 2.0, 3.5};
+  spec.links = {p};
+  const PipeNetwork net = build_pipe_network(spec);
+  EXPECT_NEAR(net.pump_npsh_required[0], expected, 1e-12 * expected);
+  EXPECT_NEAR(net.pump_max_flow[0], kDefaultRunoutRatio * kRated, 1e-15);
+  EXPECT_EQ(default_inputs(net).pump_elevation[0], 3.5);  // the position's z
+}
+
+// --- valves over their whole range ----------------------------------------------------------
+
+TEST(Valves, KCurveCoversZeroToNinetyDegrees) {
+  // κ(θ) = K(90°)/K(θ): 1 at 90°, the table's ratios at its openings, log-linear between,
+  // κ(20°)(θ/20°)⁴ below the first opening down to 0 at 0°; continuous and non-decreasing over
+  // [0, 90°] (sampled every 0.01°: a jump would exceed the largest slope × the step).
+  NetworkSpec spec;
+  spec.nodes = {node("A", NodeKind::kTank), node("B", NodeKind::kTank)};
+  spec.links = {butterfly("v", "A", "B", 0.3)};
+  const PipeNetwork net = build_pipe_network(spec);
+  const std::vector<double> deg = {20, 30, 40, 45, 50, 60, 70, 80, 90};
+  const std::vector<double> k = {751, 118, 32.6, 18.7, 10.8, 3.91, 1.54, 0.52, 0.24};
+  double kappa = 0.0, slope = 0.0;
+  for (std::size_t i = 0; i < deg.size(); ++i) {
+    valve_kappa(net, 0, deg[i] * kPi / 180.0, kappa, slope);
+    EXPECT_NEAR(kappa, 0.24 / k[i], 1e-12 * kappa) << deg[i];
+  }
+  valve_kappa(net, 0, 10.0 * kPi / 180.0, kappa, slope);
+  EXPECT_NEAR(kappa, 0.24 / 751.0 / 16.0, 1e-15);
+  valve_kappa(net, 0, 0.0, kappa, slope);
+  EXPECT_EQ(kappa, 0.0);
+  double previous = 0.0, largest_slope = 0.0;
+  for (int i = 0; i <= 9000; ++i) {
+    const double theta = i * 0.01 * kPi / 180.0;
+    valve_kappa(net, 0, theta, kappa, slope);
+    EXPECT_GE(kappa, previous) << i * 0.01;
+    largest_slope = std::max(largest_slope, slope);
+    EXPECT_LE(kappa - previous, 1.01 * largest_slope * 0.01 * kPi / 180.0 + 1e-15) << i * 0.01;
+    previous = kappa;
+  }
+  EXPECT_EQ(previous, 1.0);
+  // A table with an entry at 0°: the closed valve's finite K (a valve that does not seal).
+  spec.links[0].valve_opening.insert(spec.links[0].valve_opening.begin(), 0.0);
+  spec.links[0].valve_loss_coefficient.insert(spec.links[0].valve_loss_coefficient.begin(),
+                                              24000.0);
+  const PipeNetwork leaky = build_pipe_network(spec);
+  valve_kappa(leaky, 0, 0.0, kappa, slope);
+  EXPECT_NEAR(kappa, 1e-5, 1e-18);
+}
+
+void expect_input_error(const NetworkSpec& spec, const std::string& fragment) {
+  try {
+    build_pipe_network(spec);
+    FAIL() << "expected InputError containing: " << fragment;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(Schema, LimitsErrors) {
+  NetworkSpec good;
+  good.nodes = {node("T", NodeKind::kTank), node("J"), node("O", NodeKind::kOutlet)};
+  good.links = {butterfly("v", "T", "J", 0.3), pump("p", "J", "O", 5.0)};
+  EXPECT_NO_THROW(build_pipe_network(good));
+  NetworkSpec s = good;
+  s.links[0].valve_opening.pop_back();
+  s.links[0].valve_loss_coefficient.pop_back();
+  expect_input_error(s, "valve 'v': valve_opening ends at 80 deg; expected the table to reach 90");
+  s = good;
+  s.links[1].max_flow = kRated;
+  expect_input_error(s, "pump 'p': max_flow 0.6666666667 m³/s; expected a run-out flow above");
+  s = good;
+  s.links[1].npsh_required = -1.0;
+  expect_input_error(s, "pump 'p': npsh_required -1 m; expected a nonnegative NPSH");
+  s = good;
+  s.nodes[0].exit_loss_coefficient = -0.1;
+  expect_input_error(s, "node 'T': exit_loss_coefficient -0.1; expected a nonnegative");
+  s = good;
+  s.options.vapour_pressure = 2e5;
+  expect_input_error(s, "vapour_pressure 200000 Pa");
+}
+
+// --- the Jacobian of the new terms ------------------------------------------------------------
+
+// Central differences of the residual in x and in the boundary heads against the analytic
+// Jacobian, h = 1e-7 (1 + |x|): truncation O(h² r''') and round-off O(ε r/h) both below 1e-7
+// of the entries' scale; the limits are C¹ (their second derivatives jump where a breakdown
+// starts), which adds O(h r'') only within h of such a kink — the states below avoid them.
+void expect_jacobian_matches(const PipeNetwork& net, const NetworkInputs& in,
+                             const Eigen::VectorXd& x) {
+  NetworkWorkspace ws(net);
+  const int n = net.state_size();
+  Eigen::VectorXd r(n), values(net.jacobian_nonzeros()), rp(n), rm(n);
+  network_residual_jacobian(net, ws, in, x, r, values);
+  Eigen::MatrixXd analytic = Eigen::MatrixXd::Zero(n, n);
+  for (int c = 0; c < n; ++c) {
+    for (int k = net.column_starts[c]; k < net.column_starts[c + 1]; ++k) {
+      analytic(net.row_indices[k], c) = values[k];
+    }
+  }
+  for (int c = 0; c < n; ++c) {
+    const double h = 1e-7 * (1.0 + std::abs(x[c]));
+    Eigen::VectorXd xp = x, xm = x;
+    xp[c] += h;
+    xm[c] -= h;
+    network_residual(net, ws, in, xp, rp);
+    network_residual(net, ws, in, xm, rm);
+    const Eigen::VectorXd fd = (rp - rm) / (2 * h);
+    for (int i = 0; i < n; ++i) {
+      EXPECT_NEAR(analytic(i, c), fd[i], 1e-6 * (1.0 + std::abs(fd[i])))
+          << "row " << i << " column " << c;
+    }
+  }
+  Eigen::VectorXd bvalues(net.boundary_row_indices.size());
+  network_boundary_jacobian(net, ws, in, x, bvalues);
+  for (int b = 0; b < net.boundary_count(); ++b) {
+    NetworkInputs ip = in, im = in;
+    ip.boundary_head[b] += 1e-7;
+    im.boundary_head[b] -= 1e-7;
+    network_residual(net, ws, ip, x, rp);
+    network_residual(net, ws, im, x, rm);
+    Eigen::VectorXd fd = (rp - rm) / 2e-7;
+    for (int k = net.boundary_column_starts[b]; k < net.boundary_column_starts[b + 1]; ++k) {
+      const int row = net.boundary_row_indices[k];
+      EXPECT_NEAR(bvalues[k], fd[row], 1e-6 * (1 + std::abs(fd[row]))) << "boundary " << b;
+      fd[row] = 0.0;
+    }
+    EXPECT_LT(fd.lpNorm<Eigen::Infinity>(), 1e-9) << "entry outside the boundary pattern";
+  }
+}
+
+struct Limits {
+  PipeNetwork net;
+  NetworkInputs in;
+};
+
+// Two tanks (own entrance/exit K) on valves into a main, a suction junction, one pump with a
+// junction inlet (NPSH from the solved head) and one straight from a tank, both to outlets
+// through pipes; a sea chest with a flooding valve.
+Limits limits_network() {
+  NetworkSpec spec;
+  spec.nodes = {boundary("T1", NodeKind::kTank, 0.5, 1.0),
+                boundary("T2", NodeKind::kTank, 0.04, 0.9),
+                node("J"), node("S"), node("P"),
+                boundary("O1", NodeKind::kOutlet, 0.3, 1.0),
+                boundary("O2", NodeKind::kOutlet, 0.5, 1.0),
+                boundary("C", NodeKind::kSeaChest, 0.7, 1.1), node("Q")};
+  spec.links = {butterfly("v1", "J", "T1", 0.3), butterfly("v2", "J", "T2", 0.3),
+                pipe("main", "J", "S", 0.5, 18.75), pump("p1", "S", "P", 8.0),
+                pipe("out1", "P", "O1", 0.5, 20.0, 1.2), butterfly("flood", "C", "S", 0.5),
+                pump("p2", "T2", "Q", 9.0, 0.75), pipe("out2", "Q", "O2", 0.4, 10.0)};
+  Limits k{build_pipe_network(spec), {}};
+  k.in = default_inputs(k.net);
+  k.in.boundary_head << -1.0, -2.0, 0.2, 0.0, 0.0;
+  k.in.valve_opening << 55 * kPi / 180, 90 * kPi / 180, 12 * kPi / 180;
+  k.in.pump_speed << 0.95, 1.0;
+  k.in.pump_elevation << 1.5, 0.5;
+  return k;
+}
+
+TEST(Jacobian, NewTermsMatchCentralDifferences) {
+  Limits k = limits_network();
+  const int nl = k.net.link_count();
+  const auto head = [&](const char* name) {
+    return nl + k.net.node_unknown[k.net.node_index(name)];
+  };
+  // At the solution: p1 and p2 both cavitate (NPSH_R 8 and 9 m at z_p 1.5 and 0.5 m).
+  const SteadySolution s = solve(k.net, k.in);
+  const Eigen::VectorXd at = s.state;
+  Eigen::VectorXd a(2), r(2), ro(2), cav(2);
+  pump_conditions(k.net, k.in, at, a, r, ro, cav);
+  EXPECT_EQ(cav[0], 1.0);
+  EXPECT_EQ(cav[1], 1.0);
+  expect_jacobian_matches(k.net, k.in, at);
+  // The quadratic and linear pieces of both breakdowns, and reverse flows at the boundaries.
+  const int p1 = k.net.link_index("p1"), p2 = k.net.link_index("p2");
+  Eigen::VectorXd x = at;
+  x[p1] = 0.95 * 0.8 * 1.02;            // run-out, quadratic piece (u = 0.4)
+  x[p2] = 0.75 * 1.5;                   // run-out, linear piece (u = 10)
+  x[head("S")] = -12.0;                 // a deep NPSH deficit: cavitation, linear piece
+  expect_jacobian_matches(k.net, k.in, x);
+  x[k.net.link_index("v1")] = -0.3;     // out of T1 (entrance) instead of into it
+  x[k.net.link_index("out1")] = -0.2;   // out of O1 into the pipe
+  x[k.net.link_index("flood")] = -0.1;  // into the sea chest (exit)
+  x[head("S")] = at[head("S")] + 0.05;  // NPSH deficit within the band
+  expect_jacobian_matches(k.net, k.in, x);
+  std::mt19937 rng(18);
+  std::uniform_real_distribution<double> flow(-1.2, 1.2), heads(-6.0, 4.0);
+  for (int trial = 0; trial < 30; ++trial) {
+    for (int l = 0; l < nl; ++l) x[l] = flow(rng);
+    for (int j = 0; j < k.net.junction_count(); ++j) x[nl + j] = heads(rng);
+    if (trial % 5 == 0) x.head(nl) *= 1e-3;  // near zero flow: the φ and Q² terms
+    expect_jacobian_matches(k.net, k.in, x);
+  }
+}
+
+TEST(SteadySolver, ConvergesWithCavitatingPumpsFromAColdStart) {
+  // The limits network from EPANET's start and from a warm start after a change of heads: the
+  // LU path (the cavitating pump's asymmetric row) converges, and the rows are satisfied.
+  Limits k = limits_network();
+  const SteadySolution s = solve(k.net, k.in);
+  NetworkWorkspace ws(k.net);
+  Eigen::VectorXd r(k.net.state_size());
+  network_residual(k.net, ws, k.in, s.state, r);
+  EXPECT_LT(r.head(k.net.link_count()).lpNorm<Eigen::Infinity>(), 1e-9);
+  SteadySolver solver(k.net);
+  Eigen::VectorXd warm = s.state;
+  k.in.boundary_head[0] -= 0.5;
+  const SteadyReport report = solver.solve(k.in, warm);
+  EXPECT_EQ(report.status, SteadyStatus::kConverged) << report.message;
+  EXPECT_LE(report.iterations, 6);
+}
+
+}  // namespace
+}  // namespace floatdock::hydraulics
