@@ -283,6 +283,92 @@ struct SteadySolver::Impl {
     return true;
   }
 
+  // Newton with line search from x (overwritten by the last iterate). `may_stall`: give up
+  // after four consecutive steps cut below 1/32 by the line search (the caller restarts).
+  SteadyReport newton(const NetworkInputs& inputs, Eigen::Ref<Eigen::VectorXd> x,
+                      const SteadyOptions& options, bool may_stall) {
+    Impl& s = *this;
+    const PipeNetwork& net = *network;
+    SteadyReport report;
+    int short_steps = 0;  // consecutive accepted steps with t ≤ 1/32
+    // The residual and Jacobian at x; after each accepted step they are those of the trial point
+    // (evaluated together in the line search), so every iterate is evaluated once.
+    network_residual_jacobian(net, s.workspace, inputs, x, s.r, s.values);
+    for (int iteration = 0;; ++iteration) {
+      report.iterations = iteration;
+      report.residual_norm = s.merit_norm(s.r);
+      if (!std::isfinite(report.residual_norm)) {
+        report.status = SteadyStatus::kSingular;
+        report.message = "the residual is not finite";
+        return report;
+      }
+      if (report.residual_norm <= options.tolerance) {
+        report.status = SteadyStatus::kConverged;
+        report.message = "converged";
+        return report;
+      }
+      if (iteration == options.max_iterations) {
+        report.status = SteadyStatus::kMaxIterations;
+        report.message = "not converged in " + std::to_string(iteration) +
+                         " iterations (residual " + format_number(report.residual_norm) + ")";
+        return report;
+      }
+      s.use_schur = s.schur_factorize();
+      if (!s.use_schur) {
+        std::copy(s.values.data(), s.values.data() + s.values.size(), s.matrix.valuePtr());
+        s.lu.factorize(s.matrix);
+        if (s.lu.info() != Eigen::Success) {
+          report.status = SteadyStatus::kSingular;
+          report.message = "singular Jacobian: " + s.lu.lastErrorMessage();
+          return report;
+        }
+      }
+      s.solve_with_factorisation(s.r, s.step);
+      s.step = -s.step;
+      if (!s.step.allFinite()) {
+        report.status = SteadyStatus::kSingular;
+        report.message = "the Newton step is not finite";
+        return report;
+      }
+      const double f0 = s.merit(s.r);
+      double t = 1.0;
+      bool accepted = false;
+      for (int halving = 0; halving < 40; ++halving, t *= 0.5) {
+        s.x_trial = x + t * s.step;
+        network_residual_jacobian(net, s.workspace, inputs, s.x_trial, s.r_trial, s.values_trial);
+        const double f = s.merit(s.r_trial);
+        if (std::isfinite(f) && f <= (1.0 - 2e-4 * t) * f0) {
+          accepted = true;
+          break;
+        }
+      }
+      if (!accepted) {
+        report.status = SteadyStatus::kLineSearchFailed;
+        report.message = "no decrease along the Newton step (residual " +
+                         format_number(report.residual_norm) + ")";
+        return report;
+      }
+      short_steps = t <= 1.0 / 32.0 ? short_steps + 1 : 0;
+      if (may_stall && short_steps >= 4) {
+        report.iterations = iteration + 1;
+        report.status = SteadyStatus::kMaxIterations;
+        report.message = "stalled: the line search cut four steps in a row below 1/32";
+        return report;
+      }
+      x = s.x_trial;
+      s.r.swap(s.r_trial);
+      s.values.swap(s.values_trial);
+      if (t == 1.0 && s.error_estimate_within(options, x)) {
+        x -= s.correction;  // the chord step: the error falls to O(|δ| |x_k − x*|)
+        report.iterations = iteration + 1;
+        report.residual_norm = s.merit_norm(s.r);
+        report.status = SteadyStatus::kConverged;
+        report.message = "converged";
+        return report;
+      }
+    }
+  }
+
   const PipeNetwork* network;
   NetworkWorkspace workspace;
   Eigen::SparseMatrix<double> matrix;
@@ -326,76 +412,19 @@ SteadyReport SteadySolver::solve(const NetworkInputs& inputs, Eigen::Ref<Eigen::
   s.weights.head(net.link_count()).setOnes();
   s.weights.tail(net.junction_count()).setConstant(options.continuity_scale);
 
-  SteadyReport report;
-  // The residual and Jacobian at x; after each accepted step they are those of the trial point
-  // (evaluated together in the line search), so every iterate is evaluated once.
-  network_residual_jacobian(net, s.workspace, inputs, x, s.r, s.values);
-  for (int iteration = 0;; ++iteration) {
-    report.iterations = iteration;
-    report.residual_norm = s.merit_norm(s.r);
-    if (!std::isfinite(report.residual_norm)) {
-      report.status = SteadyStatus::kSingular;
-      report.message = "the residual is not finite";
-      return report;
-    }
-    if (report.residual_norm <= options.tolerance) {
-      report.status = SteadyStatus::kConverged;
-      report.message = "converged";
-      return report;
-    }
-    if (iteration == options.max_iterations) {
-      report.status = SteadyStatus::kMaxIterations;
-      report.message = "not converged in " + std::to_string(iteration) +
-                       " iterations (residual " + format_number(report.residual_norm) + ")";
-      return report;
-    }
-    s.use_schur = s.schur_factorize();
-    if (!s.use_schur) {
-      std::copy(s.values.data(), s.values.data() + s.values.size(), s.matrix.valuePtr());
-      s.lu.factorize(s.matrix);
-      if (s.lu.info() != Eigen::Success) {
-        report.status = SteadyStatus::kSingular;
-        report.message = "singular Jacobian: " + s.lu.lastErrorMessage();
-        return report;
-      }
-    }
-    s.solve_with_factorisation(s.r, s.step);
-    s.step = -s.step;
-    if (!s.step.allFinite()) {
-      report.status = SteadyStatus::kSingular;
-      report.message = "the Newton step is not finite";
-      return report;
-    }
-    const double f0 = s.merit(s.r);
-    double t = 1.0;
-    bool accepted = false;
-    for (int halving = 0; halving < 40; ++halving, t *= 0.5) {
-      s.x_trial = x + t * s.step;
-      network_residual_jacobian(net, s.workspace, inputs, s.x_trial, s.r_trial, s.values_trial);
-      const double f = s.merit(s.r_trial);
-      if (std::isfinite(f) && f <= (1.0 - 2e-4 * t) * f0) {
-        accepted = true;
-        break;
-      }
-    }
-    if (!accepted) {
-      report.status = SteadyStatus::kLineSearchFailed;
-      report.message = "no decrease along the Newton step (residual " +
-                       format_number(report.residual_norm) + ")";
-      return report;
-    }
-    x = s.x_trial;
-    s.r.swap(s.r_trial);
-    s.values.swap(s.values_trial);
-    if (t == 1.0 && s.error_estimate_within(options, x)) {
-      x -= s.correction;  // the chord step: the error falls to O(|δ| |x_k − x*|)
-      report.iterations = iteration + 1;
-      report.residual_norm = s.merit_norm(s.r);
-      report.status = SteadyStatus::kConverged;
-      report.message = "converged";
-      return report;
-    }
+  // From the given start; a start that fails, or stalls (the line search cutting every step:
+  // a pump's breakdown or a closed gate far from the start's state), is retried once from
+  // EPANET's start (steady_solver.hpp).
+  SteadyReport report = s.newton(inputs, x, options, true);
+  if (report.status == SteadyStatus::kConverged) return report;
+  const int spent = report.iterations;
+  initial_state(net, inputs, x);
+  report = s.newton(inputs, x, options, false);
+  report.iterations += spent;
+  if (report.status != SteadyStatus::kConverged) {
+    report.message += " (also from a cold start)";
   }
+  return report;
 }
 
 SteadySolution solve_steady(const PipeNetwork& network, const NetworkInputs& inputs,

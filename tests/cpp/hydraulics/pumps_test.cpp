@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -331,6 +332,56 @@ TEST(Npsh, SuctionLineLossesLowerTheNpshAvailable) {
   const Conditions k = conditions(net, in, s.state);
   EXPECT_NEAR(k.npsh_available, a0 - ks * x, 1e-7);
   EXPECT_EQ(k.cavitating, 1.0);
+}
+
+TEST(Npsh, APumpRunningDryHoldsItsSuctionAtTheCavitationLimit) {
+  // Tank T (head −1.6 m) → valve → J → DN300 → S → pump (NPSH_R 8 m, z_p = −1.6 m) → non-return
+  // valve → DN400 → outlet (head 0), pumping; then T's gate closes (it is empty: outflow factor
+  // 0, which also stops the closed links' leak), the pump keeps running against nothing. The
+  // flow is 0, and the pump row alone sets the suction head: h_S − h_O + H₀ − H₀ m(w) = 0 with
+  // w = (NPSH_R/2 − A − h_S + z_p)/(0.1 NPSH_R), i.e. on the quadratic piece
+  //   H₀ w² + 0.1 NPSH_R w − (NPSH_R/2 − A + z_p − h_O + H₀) = 0,
+  // h_S = NPSH_R/2 − A + z_p − 0.1 NPSH_R w: the suction stays where the water cavitates
+  // (NPSH_a just below NPSH_r(0) = NPSH_R/2), not at h_O − H₀ (a vacuum the water cannot
+  // hold). The solve starts warm from the pumping state, far from this one (it restarts from
+  // EPANET's start when that start stalls: steady_solver.hpp). Tolerance 1e-6 m: the flow is
+  // resolved to ~1e-12 m³/s, which the non-return valve (nearly shut, its leak conductance
+  // 1e-6 m²/s) turns into h_P − h_O = Q/g_leak ~ 1e-6 m.
+  NetworkSpec spec;
+  spec.nodes = {node("T", NodeKind::kTank), node("J"), node("S"), node("P"), node("N"),
+                node("O", NodeKind::kOutlet)};
+  spec.links = {butterfly("v", "T", "J", 0.3), pipe("branch", "J", "S", 0.3, 15.0, 1.5),
+                pump("p", "S", "P", 8.0), check_valve("nrv", "P", "N", 0.4, 1.2),
+                pipe("discharge", "N", "O", 0.4, 10.0)};
+  spec.links[2].rated_flow = 0.3;
+  spec.links[2].head_quadratic = -6.0 / 0.09;
+  spec.links[2].max_flow = 0.36;
+  spec.options.closed_link_conductance = 1e-6;  // as the coupled simulation's
+  spec.options.regularisation_velocity = 1e-2;
+  const PipeNetwork net = build_pipe_network(spec);
+  NetworkInputs in = default_inputs(net);
+  in.boundary_head << -1.6, 0.0;
+  in.pump_elevation << -1.6;
+  SteadySolver solver(net);
+  Eigen::VectorXd x(net.state_size());
+  initial_state(net, in, x);
+  ASSERT_EQ(solver.solve(in, x).status, SteadyStatus::kConverged);
+  EXPECT_GT(x[2], 0.2);  // pumping
+  in.outflow_factor << 0.0, 1.0;
+  const SteadyReport report = solver.solve(in, x);
+  ASSERT_EQ(report.status, SteadyStatus::kConverged) << report.message;
+  EXPECT_NEAR(x[2], 0.0, 1e-12);
+  const double a = atmospheric_margin(net.options), c = 0.1 * 8.0;
+  const double w = root_in(18.0, c, -(4.0 - a - 1.6 - 0.0 + 18.0), 0.0, 1.0);
+  ASSERT_TRUE(std::isfinite(w));
+  const double h_s = 4.0 - a - 1.6 - c * w;
+  EXPECT_NEAR(x[net.link_count() + net.node_unknown[net.node_index("S")]], h_s, 1e-6);
+  const Conditions k = conditions(net, in, x);
+  EXPECT_EQ(k.cavitating, 1.0);
+  EXPECT_NEAR(k.npsh_required, 4.0, 1e-12);
+  EXPECT_NEAR(k.npsh_available, 4.0 - c * w, 1e-6);
+  std::printf("dry-running pump: h_S %.4f m (a vacuum would be %.1f m), NPSH_a %.3f m, %d "
+              "iterations\n", h_s, -18.0, k.npsh_available, report.iterations);
 }
 
 TEST(Npsh, DefaultRuleAndOptions) {

@@ -26,6 +26,12 @@
 /// Newton step: its error is O(|δ| |x_k − x*|), far below δ; the continuity rows, linear, stay
 /// satisfied). The second test ends a warm start from a nearby solution after one
 /// factorisation.
+///
+/// Restart: a start that does not converge — or stalls, the line search cutting four steps in
+/// a row below 1/32 (the linearisation of a strongly curved law far from the start: a pump's
+/// run-out or cavitation breakdown that the flow is leaving, after a tank's gate has closed) —
+/// is retried once from EPANET's start (`initial_state`), each attempt with `max_iterations`;
+/// the report counts the iterations of both.
 
 #include <Eigen/Core>
 #include <memory>
@@ -79,7 +85,8 @@ class SteadySolver {
   SteadySolver& operator=(const SteadySolver&) = delete;
 
   /// Solves r(x) = 0 for `inputs` from the guess x (size state_size()), which is overwritten by
-  /// the last iterate. Inputs are checked (InputError); numerical failure is a status.
+  /// the last iterate (a failed or stalled start is retried from `initial_state`: file
+  /// comment). Inputs are checked (InputError); numerical failure is a status.
   SteadyReport solve(const NetworkInputs& inputs, Eigen::Ref<Eigen::VectorXd> x,
                      const SteadyOptions& options = {});
 
