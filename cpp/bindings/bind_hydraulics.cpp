@@ -138,10 +138,8 @@ void bind_hydraulics(py::module_& m) {
       .def_readwrite("density", &NetworkOptions::density, "kg/m³ (NPSH)")
       .def_readwrite("atmospheric_pressure", &NetworkOptions::atmospheric_pressure, "Pa")
       .def_readwrite("vapour_pressure", &NetworkOptions::vapour_pressure, "Pa")
-      .def_readwrite("runout_band", &NetworkOptions::runout_band,
-                     "fraction of n Q_max over which the head falls n² H₀ beyond run-out")
-      .def_readwrite("cavitation_band", &NetworkOptions::cavitation_band,
-                     "NPSH deficit (fraction of NPSH_R) over which the head falls n² H₀");
+      .def_readwrite("limit_band", &NetworkOptions::limit_band,
+                     "ε of the pump limits' smooth minima, fraction of n² H₀");
 
   py::class_<NetworkSpec>(m, "NetworkSpec", "Nodes, links and options of a network.")
       .def(py::init<>())
@@ -288,7 +286,7 @@ void bind_hydraulics(py::module_& m) {
         return h;
       },
       py::arg("network"), py::arg("inputs"), py::arg("state"),
-      "Pump heads H_eff(Q, n, h_s), m (the curve less the run-out and cavitation breakdowns).");
+      "Pump heads H_eff, m: the head each pump gives (its curve less what its limits take).");
   m.def(
       "pump_conditions",
       [](const PipeNetwork& n, const NetworkInputs& in, const Eigen::VectorXd& x) {

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['BeamModel', 'BeamResult', 'BeamSolver', 'BlockLaw', 'BodyMotion', 'BoundaryBinding', 'BoundaryKind', 'CatenarySolution', 'Controller', 'ControllerCommands', 'ControllerSensors', 'CoupledModel', 'CriterionResult', 'DockDecks', 'DockRuleLimits', 'DockVesselLinks', 'DockingBlocks', 'Environment', 'EquilibriumResult', 'FloatingBodyModel', 'FrictionLaw', 'GirderCoupling', 'GirderModel', 'HeightMap', 'Hull', 'HullSections', 'HydrodynamicTable', 'HydrostaticProperties', 'InputError', 'LinkKind', 'LinkSpec', 'MeshError', 'ModifiedPController', 'MooringLineSet', 'MooringLoad', 'NetworkInputs', 'NetworkOptions', 'NetworkSpec', 'NodeKind', 'NodeSpec', 'NormalForce', 'PIController', 'PipeNetwork', 'Plate', 'RailCrane', 'RigidBodyProperties', 'SavedState', 'ScheduleController', 'ScheduleStep', 'SectionProperties', 'Simulation', 'SpringForce', 'SteadyOptions', 'SteadyReport', 'SteadySolution', 'SteadySolver', 'SteadyStatus', 'Tank', 'TankSet', 'TankState', 'TrajectoryController', 'VesselModel', 'boundary_inflows', 'box_added_mass_estimate', 'box_hydrodynamic_table', 'build_pipe_network', 'catenary', 'check_dock_criteria', 'coriolis_centripetal_force', 'coriolis_centripetal_matrix', 'cross_curves', 'damping_from_critical_fraction', 'darcy_friction_factor', 'dock_freeboards', 'equilibrium', 'gravity_wrench_vector', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hunt_crossley_damping_from_restitution', 'hydrostatics', 'immersion_errors', 'initial_state', 'limit_commands', 'network_boundary_jacobian', 'network_jacobian', 'network_residual', 'newton_euler_residual', 'node_heads', 'normal_force', 'pump_heads', 'rectangle_rotation_coefficient', 'rectangle_translation_coefficient', 'regularised_coulomb_friction', 'restitution_from_hunt_crossley_damping', 'rigid_body_mass_matrix', 'rotation_from_heel_trim_yaw', 'section_properties_from_plates', 'solve_steady', 'sounding_table', 'spring_force', 'tank_states']
+__all__: list[str] = ['BeamModel', 'BeamResult', 'BeamSolver', 'BlockLaw', 'BodyMotion', 'BoundaryBinding', 'BoundaryKind', 'CatenarySolution', 'Controller', 'ControllerCommands', 'ControllerSensors', 'CoupledModel', 'CriterionResult', 'DockDecks', 'DockRuleLimits', 'DockVesselLinks', 'DockingBlocks', 'Environment', 'EquilibriumResult', 'FloatingBodyModel', 'FrictionLaw', 'GirderCoupling', 'GirderModel', 'HeightMap', 'Hull', 'HullSections', 'HydrodynamicTable', 'HydrostaticProperties', 'InputError', 'LinkKind', 'LinkSpec', 'MeshError', 'ModifiedPController', 'MooringLineSet', 'MooringLoad', 'NetworkInputs', 'NetworkOptions', 'NetworkSpec', 'NodeKind', 'NodeSpec', 'NormalForce', 'OutputValues', 'PIController', 'PipeNetwork', 'Plate', 'RailCrane', 'RigidBodyProperties', 'SavedState', 'ScheduleController', 'ScheduleStep', 'SectionProperties', 'Simulation', 'SlideOffCheck', 'SpringForce', 'SteadyOptions', 'SteadyReport', 'SteadySolution', 'SteadySolver', 'SteadyStatus', 'Tank', 'TankSet', 'TankState', 'TrajectoryController', 'VesselModel', 'boundary_inflows', 'box_added_mass_estimate', 'box_hydrodynamic_table', 'build_pipe_network', 'catenary', 'check_dock_criteria', 'coriolis_centripetal_force', 'coriolis_centripetal_matrix', 'cross_curves', 'damping_from_critical_fraction', 'darcy_friction_factor', 'default_npsh_required', 'dock_freeboards', 'equilibrium', 'gravity_wrench_vector', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hunt_crossley_damping_from_restitution', 'hydrostatics', 'immersion_errors', 'initial_state', 'limit_commands', 'network_boundary_jacobian', 'network_jacobian', 'network_residual', 'newton_euler_residual', 'node_heads', 'normal_force', 'pump_conditions', 'pump_heads', 'rectangle_rotation_coefficient', 'rectangle_translation_coefficient', 'regularised_coulomb_friction', 'restitution_from_hunt_crossley_damping', 'rigid_body_mass_matrix', 'rotation_from_heel_trim_yaw', 'section_properties_from_plates', 'solve_steady', 'sounding_table', 'spring_force', 'tank_states']
 class InputError(ValueError):
     """
     Bad input: the message names the field, the value and what was expected.
@@ -749,7 +749,23 @@ class NodeSpec:
     """
     kind: NodeKind
     name: str
-    def __init__(self, name: str, kind: NodeKind = ...) -> None:
+    def __init__(self, name: str, kind: NodeKind = ..., entrance_loss_coefficient: typing.SupportsFloat | typing.SupportsIndex = 0.5, exit_loss_coefficient: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+        ...
+    @property
+    def entrance_loss_coefficient(self) -> float:
+        """
+        boundary node: K of the flow out of it into a link (default 0.5)
+        """
+    @entrance_loss_coefficient.setter
+    def entrance_loss_coefficient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def exit_loss_coefficient(self) -> float:
+        """
+        boundary node: K of the flow from a link into it (default 1.0)
+        """
+    @exit_loss_coefficient.setter
+    def exit_loss_coefficient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class LinkSpec:
     """
@@ -824,6 +840,30 @@ class LinkSpec:
     def loss_coefficient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def max_flow(self) -> float | None:
+        """
+        pump run-out flow at rated speed, m³/s (None: 1.2 × rated flow)
+        """
+    @max_flow.setter
+    def max_flow(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def npsh_required(self) -> float | None:
+        """
+        pump NPSH required at the rated point, m (None: the default rule; 0: not checked)
+        """
+    @npsh_required.setter
+    def npsh_required(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def position(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        pump impeller position, body frame, m
+        """
+    @position.setter
+    def position(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
     def rated_flow(self) -> float:
         """
         pump rated flow, m³/s
@@ -879,6 +919,22 @@ class NetworkOptions:
     def __init__(self) -> None:
         ...
     @property
+    def atmospheric_pressure(self) -> float:
+        """
+        Pa
+        """
+    @atmospheric_pressure.setter
+    def atmospheric_pressure(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cavitation_band(self) -> float:
+        """
+        NPSH deficit (fraction of NPSH_R) over which the head falls n² H₀
+        """
+    @cavitation_band.setter
+    def cavitation_band(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def check_valve_band(self) -> float:
         """
         m
@@ -893,6 +949,14 @@ class NetworkOptions:
         """
     @closed_link_conductance.setter
     def closed_link_conductance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def density(self) -> float:
+        """
+        kg/m³ (NPSH)
+        """
+    @density.setter
+    def density(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def g(self) -> float:
@@ -934,6 +998,22 @@ class NetworkOptions:
     @regularisation_velocity.setter
     def regularisation_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def runout_band(self) -> float:
+        """
+        fraction of n Q_max over which the head falls n² H₀ beyond run-out
+        """
+    @runout_band.setter
+    def runout_band(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def vapour_pressure(self) -> float:
+        """
+        Pa
+        """
+    @vapour_pressure.setter
+    def vapour_pressure(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class NetworkSpec:
     """
     Nodes, links and options of a network.
@@ -966,6 +1046,12 @@ class PipeNetwork:
         ...
     @property
     def boundary_count(self) -> int:
+        ...
+    @property
+    def boundary_entrance_loss(self) -> list[float]:
+        ...
+    @property
+    def boundary_exit_loss(self) -> list[float]:
         ...
     @property
     def boundary_names(self) -> list[str]:
@@ -1007,8 +1093,28 @@ class PipeNetwork:
     def orifice_names(self) -> list[str]:
         ...
     @property
+    def pump_max_flow(self) -> list[float]:
+        """
+        run-out flow, m³/s
+        """
+    @property
     def pump_names(self) -> list[str]:
         ...
+    @property
+    def pump_npsh_required(self) -> list[float]:
+        """
+        NPSH required at the rated point, m
+        """
+    @property
+    def pump_position(self) -> list[typing.Annotated[list[float], "FixedSize(3)"]]:
+        """
+        body frame, m
+        """
+    @property
+    def pump_rated_flow(self) -> list[float]:
+        """
+        m³/s
+        """
     @property
     def row_indices(self) -> list[int]:
         ...
@@ -1052,6 +1158,14 @@ class NetworkInputs:
         ...
     @outflow_factor.setter
     def outflow_factor(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def pump_elevation(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        per pump: impeller elevation in the earth frame, m
+        """
+    @pump_elevation.setter
+    def pump_elevation(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def pump_failed(self) -> list[bool]:
@@ -1804,6 +1918,32 @@ class HydrodynamicTable:
         """
         Where the table came from.
         """
+class SlideOffCheck:
+    """
+    When the vessel counts as slid off the docking blocks, checked by the engine at every output (simulation/coupled_model.hpp): the keel at the vessel's LCG more than `limit` sideways off the dock's centreline while the blocks carry at least `resting_fraction` of its weight and it slips faster than `sliding_speed`.
+    """
+    def __init__(self, lcg: typing.SupportsFloat | typing.SupportsIndex, limit: typing.SupportsFloat | typing.SupportsIndex, resting_fraction: typing.SupportsFloat | typing.SupportsIndex = 0.5, sliding_speed: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> None:
+        """
+        Vessel LCG (m, vessel frame), sideways limit (m), least share of the weight on the blocks, slip speed (m/s).
+        """
+    @property
+    def lcg(self) -> float:
+        """
+        m
+        """
+    @property
+    def limit(self) -> float:
+        """
+        m
+        """
+    @property
+    def resting_fraction(self) -> float:
+        ...
+    @property
+    def sliding_speed(self) -> float:
+        """
+        m/s
+        """
 class BodyMotion:
     """
     Whether the dock moves or is held at its pose.
@@ -1853,7 +1993,7 @@ class BodyMotion:
         ...
 class GirderCoupling:
     """
-    How the dock girder takes part in the simulation (PHYSICS.md §9).
+    How the dock girder takes part in the simulation (docs/physics.md §9).
     
     Members:
     
@@ -2134,6 +2274,14 @@ class CoupledModel:
     def sea_chest_band(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def slide_off(self) -> SlideOffCheck | None:
+        """
+        The slide-off check (SlideOffCheck) or None (not checked).
+        """
+    @slide_off.setter
+    def slide_off(self, arg0: SlideOffCheck | None) -> None:
+        ...
+    @property
     def tank_cutoff_fraction(self) -> float:
         ...
     @tank_cutoff_fraction.setter
@@ -2165,9 +2313,11 @@ class CoupledModel:
         ...
 class SavedState:
     """
-    A complete state of a Simulation: everything that influences the future of the run (time, DAE state and derivative, commands and malfunctions, a pending command change, the tanks' gates, the stop conditions, the output and sample clocks, the inner solves' warm starts, the built-in controller's state, the monitors): restore() continues from it. Picklable (version 4; versions 2 and 3 still load, without what they lack), so a digital twin can keep it on disk.
+    A complete state of a Simulation: everything that influences the future of the run — time, DAE state and derivative, one part per component of the engine (the tanks' gates, the network's commands and warm starts, the girder's deflection, the catenaries' starts, the cranes' commands, the stop conditions) and the simulation's clocks, flags and controller state: restore() continues from it. Picklable (format version 5; an older pickle is refused with an InputError), so a digital twin can keep it on disk.
     """
-    def __getstate__(self) -> tuple:
+    def __getstate__(self) -> tuple[int, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], list, int, bool, float, float, bool, int, str, list[float], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], float, bool]:
+        ...
+    def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
@@ -2192,6 +2342,11 @@ class SavedState:
         the controller's next sample (s)
         """
     @property
+    def parts(self) -> dict:
+        """
+        component name -> its saved values (the layout each component documents)
+        """
+    @property
     def samples(self) -> int:
         """
         the built-in controller's samples so far
@@ -2204,7 +2359,7 @@ class SavedState:
     @property
     def version(self) -> int:
         """
-        4; 2 or 3 when read from an older pickle (see Simulation.restore)
+        the format's version (5)
         """
     @property
     def y(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -2215,6 +2370,38 @@ class SavedState:
     def yp(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         its derivative
+        """
+class OutputValues:
+    """
+    The engine's outputs at one time, by name, in the API's units (angles in degrees): a read-only mapping name -> float (one value per time) or array (along the output's dimension), with `units` (name -> unit) and `time` (s).
+    """
+    def __contains__(self, arg0: str) -> bool:
+        ...
+    def __getitem__(self, arg0: str) -> typing.Any:
+        ...
+    def __iter__(self) -> collections.abc.Iterator:
+        ...
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def get(self, name: str, default: typing.Any = None) -> typing.Any:
+        ...
+    def items(self) -> typing.Any:
+        ...
+    def keys(self) -> typing.Any:
+        ...
+    def values(self) -> typing.Any:
+        ...
+    @property
+    def time(self) -> float:
+        """
+        s
+        """
+    @property
+    def units(self) -> dict:
+        """
+        name -> unit
         """
 class Simulation:
     """
@@ -2234,9 +2421,9 @@ class Simulation:
         """
         The controller sensors now (SI, rad).
         """
-    def current_outputs(self) -> dict:
+    def current_outputs(self) -> OutputValues:
         """
-        The outputs (sensors) now, as a dict (angles in deg).
+        The outputs (sensors) now, by name, in the API's units (angles in deg): an OutputValues mapping (values[name], units[name], time).
         """
     def evaluate_jacobian(self, t: typing.SupportsFloat | typing.SupportsIndex, y: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], yp: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], cj: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
@@ -2262,7 +2449,7 @@ class Simulation:
         """
         Continue from a saved state (of a simulation of the same scenario).
         
-        A built-in controller of the same kind and parameters must be set first when the state was saved with one (its state is restored). The record keeps the outputs and events up to the saved time and drops later ones (restoring an own earlier state rewinds it); the continuation appends. A version-2 or 3 pickle restores without the warm starts, the stop conditions and the controller's state (this simulation's are kept): the continuation then agrees within the integrator's tolerance only.
+        A built-in controller of the same kind and parameters must be set first when the state was saved with one (its state is restored). The record keeps the outputs and events up to the saved time and drops later ones (restoring an own earlier state rewinds it); the continuation appends. A state of an older version is refused.
         """
     def run_until(self, t_end: typing.SupportsFloat | typing.SupportsIndex, record_end: bool = True) -> dict:
         """
@@ -2382,6 +2569,11 @@ class Simulation:
     @property
     def orifice_names(self) -> list[str]:
         ...
+    @property
+    def output_catalog(self) -> list:
+        """
+        Every output the engine declares: name, dimension ('' for one value per time), size, units, long_name, convention.
+        """
     @property
     def pump_names(self) -> list[str]:
         ...
@@ -2823,6 +3015,10 @@ def darcy_friction_factor(reynolds: typing.SupportsFloat | typing.SupportsIndex,
     """
     Darcy friction factor f(Re, ε/D): laminar 64/Re, C¹ transition, turbulent law.
     """
+def default_npsh_required(rated_flow: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    NPSH_R (m) of the default rule (n √Q_r / S)^(4/3), n = 1450 rpm, S = 165.
+    """
 def dock_freeboards(decks: DockDecks, draft: typing.SupportsFloat | typing.SupportsIndex, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict:
     """
     Least freeboards (m) of the pontoon deck on the centreline and at the wing walls and of the top deck, at mid-ship draught `draft` (m), heel and trim (deg).
@@ -2893,9 +3089,13 @@ def normal_force(law: BlockLaw, penetration: typing.SupportsFloat | typing.Suppo
     """
     F_n = max(0, F_s(δ)(1 + α δ̇)) for δ > 0 (m, m/s), never tension.
     """
+def pump_conditions(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> dict:
+    """
+    Per pump: npsh_available, npsh_required (m), runout and cavitating (1/0), as a dict.
+    """
 def pump_heads(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
-    Pump heads H(Q, n), m.
+    Pump heads H_eff(Q, n, h_s), m (the curve less the run-out and cavitation breakdowns).
     """
 def rectangle_rotation_coefficient(b_over_a: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """

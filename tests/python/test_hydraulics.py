@@ -79,14 +79,34 @@ def test_fd150_solves_conserves_water_and_pumps_sit_on_their_curve(dock, model) 
     # tolerance on the junction rows, 1e-12 m³/s each, times ~100 junctions, with margin)
     assert abs(sum(solution.boundary_inflow.values())) < 1e-9
     q_rated = 2400.0 / 3600.0
+    q_max = 1.2 * q_rated  # the default run-out
+    # NPSH available: (p_atm − p_v)/(ρ g) + h_suction − z_pump, the pump at its suction node
+    # (z = 0.5 m, body frame; earth frame 0.5 − draught); docs/physics.md §6.
+    margin = (101325.0 - 1700.0) / (1025.0 * 9.80665)
     for pump in model.pump_names:
         q = solution.pump_flow[pump]
         assert q > 0.3
-        # H = 18 − 6 (Q/Q_r)² (docs/reference_dock.md); regularisation ≤ 1e-11 m
-        assert solution.pump_head[pump] == pytest.approx(18 - 6 * (q / q_rated) ** 2, abs=1e-8)
+        # H = 18 − 6 (Q/Q_r)² (docs/reference_dock.md) up to the run-out; here (the tanks full
+        # at 11.7 m, the pumps lift little) the flow is held at Q_max and the pump gives less
+        # head than its curve (docs/physics.md §6); regularisation ≤ 1e-11 m
+        curve = 18 - 6 * (q / q_rated) ** 2
+        if solution.pump_runout[pump]:
+            assert q == pytest.approx(q_max, rel=1e-9)
+            assert solution.pump_head[pump] < curve
+        else:
+            assert solution.pump_head[pump] == pytest.approx(curve, abs=1e-8)
         group = pump.split(".")[0]
         lift = solution.node_head[f"{group}.pump_out"] - solution.node_head[f"{group}.suction"]
         assert lift == pytest.approx(solution.pump_head[pump], abs=1e-8)
+        suction = solution.node_head[f"{group}.suction"]
+        assert solution.pump_npsh_available[pump] == pytest.approx(
+            margin + suction - (0.5 - DRAFT), abs=1e-9
+        )
+        assert solution.pump_npsh_required[pump] == pytest.approx(
+            5.0 * (1.0 + (q / q_rated) ** 2) / 2.0, rel=1e-12
+        )
+        assert not solution.pump_cavitating[pump]
+    assert any(solution.pump_runout.values())
 
 
 def test_fd150_jacobian_matches_finite_differences(dock, model) -> None:

@@ -887,6 +887,29 @@ BAD_DOCKS = {
         "[network.valve_model.butterfly] loss_coefficient = [0.24, 751]",
         "expected values that do not increase",
     ),
+    "valve table short of fully open": (
+        ("opening = [20, 90]", "opening = [20, 80]"),
+        "[network.valve_model.butterfly] opening = [20, 80]",
+        "ends at 80 deg; expected the table to reach 90 deg (fully open)",
+    ),
+    "pump run-out below its rated flow": (
+        ('shutoff_head = "18 m"', 'shutoff_head = "18 m"\nmax_flow = "2000 m3/h"'),
+        '[network.pump_model.ballast] max_flow = "2000 m3/h"',
+        "expected a run-out flow above rated_flow",
+    ),
+    "negative exit loss": (
+        (
+            "position = [20.0, 20.0, 1.0] }",
+            "position = [20.0, 20.0, 1.0], exit_loss_coefficient = -1 }",
+        ),
+        "[[network.node]] #5 (OUT) exit_loss_coefficient = -1",
+        "expected a nonnegative",
+    ),
+    "vapour pressure above the atmosphere's": (
+        ('roughness = "0.1 mm"', 'roughness = "0.1 mm"\nvapour_pressure = "2 bar"'),
+        '[network] vapour_pressure = "2 bar"',
+        "expected less than atmospheric_pressure",
+    ),
     "pump curve without head rise": (
         ('shutoff_head = "18 m"', 'shutoff_head = "10 m"'),
         '[network.pump_model.ballast] shutoff_head = "10 m"',
@@ -943,6 +966,46 @@ BAD_DOCKS = {
         "expected a plain number (no unit) in (-1, 0.5]",
     ),
 }
+
+
+def test_network_limits_defaults_and_overrides(tmp_path: Path) -> None:
+    """The network's limits: the documented defaults (docs/models.md) and the overrides.
+
+    The boundary nodes' entrance/exit K, the pumps' run-out and NPSH required and the pump's
+    position.
+    """
+    path = tmp_path / "mini.toml"
+    path.write_text(MINI)
+    network = load_dock(path).network
+    assert network is not None
+    for node in network.nodes:
+        expected = (0.0, 0.0) if node.type == "junction" else (0.5, 1.0)
+        assert (node.entrance_loss_coefficient, node.exit_loss_coefficient) == expected
+    (model,) = network.pump_models.values()
+    assert model.max_flow == pytest.approx(1.2 * 2400.0 / 3600.0, rel=1e-15)
+    npsh = (1450.0 * math.sqrt(2400.0 / 3600.0) / 165.0) ** (4.0 / 3.0)
+    assert model.npsh_required == pytest.approx(npsh, rel=1e-12)
+    assert network.pump_models["ballast"].npsh_required == pytest.approx(13.8, abs=0.05)
+    assert network.link("G.pump").position == network.node("J2").position
+    assert (network.atmospheric_pressure, network.vapour_pressure) == (101325.0, 1700.0)
+    text = (
+        MINI.replace('roughness = "0.1 mm"', 'roughness = "0.1 mm"\nexit_loss_coefficient = 0.9')
+        .replace('shutoff_head = "18 m"', 'shutoff_head = "18 m"\nmax_flow = "3000 m3/h"\n'
+                 'npsh_required = "4.5 m"')
+        .replace('{ name = "T1", type = "tank" }',
+                 '{ name = "T1", type = "tank", entrance_loss_coefficient = 0.04 }')
+        .replace('to = "OUT", model = "ballast" }',
+                 'to = "OUT", model = "ballast", position = [28.0, 18.0, 0.2] }')
+    )
+    path.write_text(text)
+    network = load_dock(path).network
+    assert network is not None
+    assert network.node("T1").entrance_loss_coefficient == 0.04
+    assert network.node("T1").exit_loss_coefficient == 0.9
+    assert network.node("OUT").entrance_loss_coefficient == 0.5
+    (model,) = network.pump_models.values()
+    assert (model.max_flow, model.npsh_required) == (pytest.approx(3000.0 / 3600.0), 4.5)
+    assert network.link("G.pump").position == (28.0, 18.0, 0.2)
 
 
 @pytest.mark.parametrize("case", list(BAD_DOCKS), ids=list(BAD_DOCKS))

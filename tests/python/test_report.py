@@ -189,9 +189,9 @@ def test_operating_points_lie_on_the_dock_files_pump_curves(
     figures, up to the run-out flow Q_max (the dock file's, 1.2 Q_r by default). The engine
     solves H₀ + a₂ Q √(Q² + Q_ε²), the regularised Q|Q| (hydraulics/pipe_network.hpp) with
     Q_ε = PUMP_REGULARISATION_FRACTION × Q_r: with that term the heads agree to round-off
-    (1e-9 m); the curve drawn is 3e-6 m off, a₂Q_ε²/2. Beyond Q_max (the engine's run-out
-    flag) the engine's head lies below the curve, by H₀ m(u), u = (Q − Q_max)/(0.05 Q_max)
-    (docs/physics.md §6; m(u) = u² for u ≤ 1), and the flow within 1.05 Q_max.
+    (1e-9 m); the curve drawn is 3e-6 m off, a₂Q_ε²/2. Where the engine's run-out flag is set
+    the flow is held at Q_max (docs/physics.md §6: the curve continues vertically there) and the
+    head lies below the curve.
     """
     scenario, ds = deballast
     models = pump_models(scenario)
@@ -207,20 +207,19 @@ def test_operating_points_lie_on_the_dock_files_pump_curves(
         runout = ds["pump_runout"].sel(pump=pump).values[running].astype(bool)
         rated = 2400.0 / 3600.0
         assert model.max_flow == pytest.approx(1.2 * rated)
-        np.testing.assert_array_equal(runout, flow > model.max_flow)
+        assert flow.max() <= model.max_flow * (1.0 + 1e-9)
         closed_form = 18.0 - 6.0 * (flow / rated) ** 2
         np.testing.assert_allclose(pump_head(model.coefficients, flow), closed_form, atol=1e-12)
         q_eps = PUMP_REGULARISATION_FRACTION * rated
         regularised = 18.0 - 6.0 * flow * np.sqrt(flow**2 + q_eps**2) / rated**2
-        u = np.maximum(flow - model.max_flow, 0.0) / (0.05 * model.max_flow)
-        assert u.max() <= 1.0
-        regularised -= 18.0 * u * u
-        np.testing.assert_allclose(head, regularised, atol=1e-9)
-        within = ~runout
+        # below the run-out's band (0.1 % of Q_max): on the curve
+        within = flow < 0.999 * model.max_flow
         assert within.sum() >= 10
+        np.testing.assert_allclose(head[within], regularised[within], atol=1e-9)
         np.testing.assert_allclose(
             head[within], closed_form[within], atol=6.0 * q_eps**2 / rated**2
         )
+        np.testing.assert_allclose(flow[runout], model.max_flow, rtol=1e-3)
         assert np.all(head[runout] < closed_form[runout])
 
 

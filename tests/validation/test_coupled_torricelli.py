@@ -68,8 +68,11 @@ def colebrook_white(reynolds: float, relative_roughness: float) -> float:
 
 
 def hand_resistance(dock: DockModel, flow: float, g: float) -> float:
-    """R (s²/m⁵) of the line at a flow (m³/s): Σ (f L/D + K) / (2 g a²), with the sea chest's
-    entrance loss on the first link's bore and the tank's exit loss on the last's."""
+    """R (s²/m⁵) of the line at a flow (m³/s): Σ (f L/D + K) / (2 g a²).
+
+    With the sea chest's entrance loss on the first link's bore and the tank's exit loss on
+    the last's.
+    """
     links = {link.name: link for link in dock.network.links}
     chest = dock.network.node(links[LINE[0]].from_node)
     tank = dock.network.node(links[LINE[-1]].to_node)

@@ -15,12 +15,14 @@ engine code; the dock file's data only), integrated over the draining tanks by s
   Σ (K + f L/D) V²/(2g) with f by Colebrook–White at the pipe's Reynolds number (solved here by
   fixed point), the valves' K(θ) from the dock file's table (interpolated in ln K, the model's
   documented law, with the actuators' 3°/s travel and 0.5° seal), an entrance loss of 0.5 where
-  the water leaves a tank and an exit loss of 1.0 where it enters the sea. The pump curve is
-  H = 18 − 6 (Q/Q_r)² up to its run-out Q_max = 1.2 Q_r = 0.8 m³/s, beyond which the head falls
-  by H₀ m((Q − Q_max)/(β Q_max)), m(u) = u² (u ≤ 1), 2u − 1 (u > 1), β = 0.05 (docs/physics.md
-  §6). Heads in the earth frame: a tank's is its level − T, the outlet's 0 (submerged). The
+  the water leaves a tank and an exit loss of 1.0 where it enters the sea. The pump delivers
+  along its curve H = 18 − 6 (Q/Q_r)², but never more than its run-out Q_max = 1.2 Q_r =
+  0.8 m³/s (docs/physics.md §6: the curve continues vertically there; the engine's smoothing
+  band, 0.1 % of Q_max, is left out). Heads in the earth frame: a tank's is its level − T, the
+  outlet's 0 (submerged). The
   five main-junction heads of each group solve continuity (scipy.optimize.root); each branch's
   flow is the inverse of its loss law and the pump line's flow the root of its head balance.
+  The first 3.5 s, until the valve discs are 10° open, are left out (their trickle is ~0.1 m³).
 - **Hydrostatics**: the U-dock upright at the draught T where its displacement ρ V(T) (a
   150 × 40 m box pontoon of 4.5 m and two 4 m wing walls) carries the 8,000 t lightship and the
   ballast, ρ Σ V_i; a tank's level is its bottom + V/(μ A); it stops giving water at
@@ -30,8 +32,9 @@ engine code; the dock file's data only), integrated over the draining tanks by s
   (the engine's run stays level to 1e-6°, and its FP/FS flows equal AS/AP: checked).
 
 What the reference leaves out, and what each costs (the tolerance is 1 %): the mooring lines'
-vertical pull (the engine run without mooring ends 5.5 s, 0.1 %, earlier in the old model:
-printed), the dock's heave dynamics (a quasi-static lag of ~2 mm of draught, < 1 s), the closed
+vertical pull (the engine run without mooring ends 5.6 s, 0.09 %, earlier: printed, and held
+to the reference within 0.1 %), the dock's heave dynamics (a quasi-static lag of ~2 mm of
+draught, < 1 s), the closed
 valves' leaks (1e-6 m²/s × ≤ 13 m, 1e-5 of the flow), the regularisations of Q|Q|
 ((v_ε/v)²/2 < 1e-4) and the tanks' free-surface shift (none: the dock stays level).
 
@@ -59,7 +62,6 @@ from floatdock.io.network import CheckValve, Pipe, Pump, Valve
 SCENARIO = Path(__file__).resolve().parents[2] / "data" / "scenarios" / "deballasting.toml"
 NU = 1.19e-6  # m²/s, sea water at 15 °C (the engine's default, ITTC 7.5-02-01-03)
 RUNOUT_RATIO = 1.2  # the default run-out flow / rated flow (docs/models.md)
-RUNOUT_BAND = 0.05  # β of the run-out continuation (docs/physics.md §6)
 CUTOFF = 1e-3  # a tank is empty at this fraction of its capacity (the engine's default)
 SEAL = 0.5  # deg: the valve disc passes nothing below it (the engine's default)
 BAND = 1.0  # deg: the actuator slows within this band of its command
@@ -77,8 +79,10 @@ def colebrook(reynolds: float, relative_roughness: float) -> float:
 
 
 def darcy(reynolds: float, relative_roughness: float) -> float:
-    """f: 64/Re below Re 2000, Colebrook–White above 4000, linear in between (the engine's C¹
-    cubic there differs; only the first seconds' trickles and the root finder's trials see it).
+    """Darcy f: 64/Re below Re 2000, Colebrook–White above 4000, linear in between.
+
+    (The engine's C¹ cubic differs there; only the first seconds' trickles and the root
+    finder's trials see it.)
     """
     if reynolds <= 2000.0:
         return 64.0 / max(reynolds, 1e-12)
@@ -98,6 +102,7 @@ class Line:
 
     @property
     def area(self) -> float:
+        """Bore area, m²."""
         return math.pi * self.diameter**2 / 4.0
 
     def loss(self, q: float, g: float, k_extra: float = 0.0) -> float:
@@ -106,8 +111,9 @@ class Line:
         if v <= 0.0:
             return 0.0
         re = v * self.diameter / NU
-        friction = sum(darcy(re, e / self.diameter) * length / self.diameter
-                       for length, e in self.pipes)
+        friction = sum(
+            darcy(re, e / self.diameter) * length / self.diameter for length, e in self.pipes
+        )
         return (self.k + k_extra + friction) * v * v / (2.0 * g)
 
     def flow(self, head: float, g: float, k_extra: float = 0.0) -> float:
@@ -117,8 +123,9 @@ class Line:
         v = 2.0
         for _ in range(200):
             re = v * self.diameter / NU
-            friction = sum(darcy(re, e / self.diameter) * length / self.diameter
-                           for length, e in self.pipes)
+            friction = sum(
+                darcy(re, e / self.diameter) * length / self.diameter for length, e in self.pipes
+            )
             v_new = math.sqrt(2.0 * g * head / (self.k + k_extra + friction))
             if abs(v_new - v) < 1e-13 * v_new:
                 break
@@ -167,14 +174,18 @@ def build_group(dock, group, entrance: float, exit_: float) -> Group:
     assert isinstance(pump, Pump)
     # The main: the junctions of the group's pipes of DN500 not leading to a tank.
     mains_links = [
-        link for link in net.links
+        link
+        for link in net.links
         if isinstance(link, Pipe) and link.name.startswith(f"{group.name}.main")
     ]
     names = sorted({n for link in mains_links for n in (link.from_node, link.to_node)})
     index = {n: i for i, n in enumerate(names)}
     mains = [
-        (index[link.from_node], index[link.to_node],
-         Line(link.diameter, link.loss_coefficient, ((link.length, link.roughness),)))
+        (
+            index[link.from_node],
+            index[link.to_node],
+            Line(link.diameter, link.loss_coefficient, ((link.length, link.roughness),)),
+        )
         for link in mains_links
     ]
     tanks, branch, junction = [], [], []
@@ -186,34 +197,46 @@ def build_group(dock, group, entrance: float, exit_: float) -> Group:
         assert isinstance(pipe, Pipe) and pipe.diameter == valve.diameter
         valve_model = net.valve_models[valve.model]
         tanks.append(dock.tank(tank_name))
-        branch.append(Line(valve.diameter, entrance + pipe.loss_coefficient,
-                           ((pipe.length, roughness[pipe.name]),)))
+        branch.append(
+            Line(
+                valve.diameter,
+                entrance + pipe.loss_coefficient,
+                ((pipe.length, roughness[pipe.name]),),
+            )
+        )
         junction.append(index[pipe.from_node])
-    nrv = next(link for link in net.links
-               if isinstance(link, CheckValve) and link.from_node == pump.to_node)
-    out = next(link for link in net.links
-               if isinstance(link, Pipe) and link.from_node == nrv.to_node)
+    nrv = next(
+        link
+        for link in net.links
+        if isinstance(link, CheckValve) and link.from_node == pump.to_node
+    )
+    out = next(
+        link for link in net.links if isinstance(link, Pipe) and link.from_node == nrv.to_node
+    )
     assert nrv.diameter == out.diameter
-    discharge = Line(out.diameter, nrv.loss_coefficient + out.loss_coefficient + exit_,
-                     ((out.length, out.roughness),))
+    discharge = Line(
+        out.diameter,
+        nrv.loss_coefficient + out.loss_coefficient + exit_,
+        ((out.length, out.roughness),),
+    )
     open_k = valve_k(valve_model, 90.0)
-    return Group(tanks, branch, junction, mains, index[pump.from_node], discharge, valve_model,
-                 open_k)
+    return Group(
+        tanks, branch, junction, mains, index[pump.from_node], discharge, valve_model, open_k
+    )
 
 
 @dataclasses.dataclass(frozen=True)
 class PumpCurve:
+    """H = H₀ − (H₀ − H_r)(Q/Q_r)², m; the run-out flow Q_max, m³/s."""
+
     shutoff: float
     rated_flow: float
     rated_head: float
     max_flow: float  # math.inf: no run-out limit
 
     def head(self, q: float) -> float:
-        h = self.shutoff - (self.shutoff - self.rated_head) * (q / self.rated_flow) ** 2
-        if math.isfinite(self.max_flow):
-            u = (q - self.max_flow) / (RUNOUT_BAND * self.max_flow)
-            h -= self.shutoff * (0.0 if u <= 0.0 else u * u if u <= 1.0 else 2.0 * u - 1.0)
-        return h
+        """The curve's head at flow q ≥ 0, m."""
+        return self.shutoff - (self.shutoff - self.rated_head) * (q / self.rated_flow) ** 2
 
 
 class HandModel:
@@ -225,8 +248,12 @@ class HandModel:
         groups = {group.name: group for group in dock.pump_groups}
         self.groups = [build_group(dock, groups[n], entrance, exit_) for n in ("AP", "AS")]
         model = next(iter(dock.network.pump_models.values()))
-        self.pump = PumpCurve(model.shutoff_head, model.rated_flow, model.rated_head,
-                              RUNOUT_RATIO * model.rated_flow if runout else math.inf)
+        self.pump = PumpCurve(
+            model.shutoff_head,
+            model.rated_flow,
+            model.rated_head,
+            RUNOUT_RATIO * model.rated_flow if runout else math.inf,
+        )
         self.rate = self.groups[0].valve_model.rate
         hull = dock.hull_spec
         self.length, self.breadth = hull.length, hull.breadth
@@ -234,9 +261,11 @@ class HandModel:
         self.light = dock.lightship.total_mass
         self.tanks = [t for group in self.groups for t in group.tanks]
         self.guess = [None, None]
+        self.limited = [False, False]
         self.last_flow = [0.0, 0.0]
 
     def displacement_volume(self, draft: float) -> float:
+        """Displaced volume of the upright U-dock at draught T, m³."""
         lb = self.length * self.breadth
         if draft <= self.pontoon:
             return lb * draft
@@ -249,6 +278,7 @@ class HandModel:
 
     @staticmethod
     def level(tank, volume: float) -> float:
+        """A box tank's level (body z, m) holding `volume` m³."""
         area = (tank.x[1] - tank.x[0]) * (tank.y[1] - tank.y[0])
         return tank.z[0] + volume / (tank.permeability * area)
 
@@ -257,14 +287,17 @@ class HandModel:
         ballast = self.displacement_volume(draft) - self.light / self.rho
 
         def fill(z: float) -> list[float]:
-            return [t.capacity * min(max((z - t.z[0]) / (t.z[1] - t.z[0]), 0.0), 1.0)
-                    for t in self.tanks]
+            return [
+                t.capacity * min(max((z - t.z[0]) / (t.z[1] - t.z[0]), 0.0), 1.0)
+                for t in self.tanks
+            ]
 
         z = brentq(lambda z: 2.0 * sum(fill(z)) - ballast, 0.0, 10.5, xtol=1e-13)
         return np.array(fill(z))
 
-    def group_flows(self, k: int, volumes: np.ndarray, draft: float, t: float,
-                    empty: np.ndarray) -> tuple[np.ndarray, float]:
+    def group_flows(
+        self, k: int, volumes: np.ndarray, draft: float, t: float, empty: np.ndarray
+    ) -> tuple[np.ndarray, float]:
         """Per tank outflow (m³/s) and the pump's flow of group k."""
         group = self.groups[k]
         theta = actuator(t, self.rate)
@@ -274,17 +307,26 @@ class HandModel:
         nj = 1 + max(max(a, b) for a, b, _ in group.mains)
         g = self.g
 
-        def pump_flow(h_s: float) -> float:
+        def curve_flow(h_s: float) -> float:
             # The pump line's head balance H(Q) − loss(Q) + h_s = h_outlet (0), continued to
             # Q < 0 as the engine's curve is (a₂ Q|Q|), so that it stays smooth for the root
             # finder; the solutions have Q > 0 (the tanks drain), the non-return valve open.
             def balance(q: float) -> float:
                 if q >= 0.0:
                     return self.pump.head(q) - group.discharge.loss(q, g) + h_s
-                return self.pump.head(-q) + 2.0 * (self.pump.shutoff - self.pump.head(-q)) \
-                    + group.discharge.loss(-q, g) + h_s
+                return (
+                    self.pump.head(-q)
+                    + 2.0 * (self.pump.shutoff - self.pump.head(-q))
+                    + group.discharge.loss(-q, g)
+                    + h_s
+                )
 
-            return brentq(balance, -3.0, 3.0, xtol=1e-14)
+            low, high = -3.0, 3.0  # bracketed however far the root finder's trial heads go
+            while balance(high) > 0.0:
+                high *= 2.0
+            while balance(low) < 0.0:
+                low *= 2.0
+            return brentq(balance, low, high, xtol=1e-14)
 
         def outflows(h: np.ndarray) -> np.ndarray:
             q = np.zeros(len(heads))
@@ -295,7 +337,8 @@ class HandModel:
                     q[i] = line.flow(heads[i] - h[j], g, k_valve)
             return q
 
-        def residual(h: np.ndarray) -> np.ndarray:
+        def residual(h: np.ndarray, pump: float | None) -> np.ndarray:
+            """Continuity at the main's junctions; the pump on its curve, or at `pump` m³/s."""
             net = np.zeros(nj)
             for i, q in enumerate(outflows(h)):
                 net[group.junction[i]] += q
@@ -304,29 +347,51 @@ class HandModel:
                 q = math.copysign(line.flow(abs(dh), g), dh)
                 net[a] -= q
                 net[b] += q
-            net[group.suction] -= pump_flow(h[group.suction])
+            net[group.suction] -= curve_flow(h[group.suction]) if pump is None else pump
             return net * 100.0
 
-        guess = self.guess[k]
-        if guess is None:
-            guess = np.full(nj, min(heads) - 0.5)
-        solution = root(residual, guess, method="hybr", options={"xtol": 1e-13})
-        worst = np.max(np.abs(residual(solution.x)))
-        if worst > 1e-7:  # 1e-9 m³/s
-            raise RuntimeError(f"hand network of group {k} at t = {t} s: {solution.message} "
-                               f"(residual {worst:.2e})")
-        self.guess[k] = solution.x
-        return outflows(solution.x), pump_flow(solution.x[group.suction])
+        def solve(pump: float | None) -> np.ndarray | None:
+            # From the last solution, else (or if that fails) from every junction 0.5 m below
+            # the lowest tank: all branches then flow.
+            fresh = np.full(nj, min(heads) - 0.5)
+            last = self.guess[k]
+            for guess in (fresh,) if last is None or np.max(last) >= min(heads) else (last, fresh):
+                solution = root(
+                    residual, guess, args=(pump,), method="hybr", options={"xtol": 1e-13}
+                )
+                if np.max(np.abs(residual(solution.x, pump))) <= 1e-7:  # 1e-9 m³/s
+                    return solution.x
+            return None
+
+        # Either the pump on its curve with a flow up to the run-out, or held at the run-out
+        # with the curve's flow at that suction head above it (the limit binds): the case that
+        # held at the last solve is tried first.
+        cases = [None, self.pump.max_flow]
+        if self.limited[k]:
+            cases.reverse()
+        for pump in cases:
+            h = solve(pump)
+            if h is None:
+                continue
+            curve = curve_flow(h[group.suction])
+            if (pump is None and curve <= self.pump.max_flow) or (
+                pump is not None and curve >= pump
+            ):
+                self.guess[k], self.limited[k] = h, pump is not None
+                return outflows(h), curve if pump is None else pump
+        raise RuntimeError(f"hand network of group {k} at t = {t} s: no consistent solution")
 
     def rates(self, t: float, volumes: np.ndarray, empty: np.ndarray) -> np.ndarray:
+        """dV/dt of the tanks of groups AP and AS (m³/s); the pumps' flows in last_flow."""
         draft = self.draft(2.0 * float(np.sum(volumes)))
         out = np.zeros_like(volumes)
         start = 0
         for k, group in enumerate(self.groups):
             n = len(group.tanks)
-            q, pump = self.group_flows(k, volumes[start:start + n], draft, t,
-                                       empty[start:start + n])
-            out[start:start + n] = -q
+            q, pump = self.group_flows(
+                k, volumes[start : start + n], draft, t, empty[start : start + n]
+            )
+            out[start : start + n] = -q
             self.last_flow[k] = pump
             start += n
         return out
@@ -336,14 +401,19 @@ class HandModel:
         volumes = self.initial_volumes(draft0)
         capacity = np.array([t.capacity for t in self.tanks])
         empty = np.zeros(len(volumes), dtype=bool)
-        t0, times, flows, ballast = SEAL / self.rate, [], [], []  # nothing flows before the seal opens
+        # From the time the discs are 10° open: before it the trickle through the cracking
+        # valves (κ ∝ θ⁴: at most 0.06 m³/s per group at 10°, ~0.1 m³ in all) is left out.
+        t0 = (SEAL + 10.0 * (90.0 - SEAL) / 90.0) / self.rate
+        times, flows, ballast = [], [], []
         while True:
+
             def stop_event(_t, v):
                 return self.draft(2.0 * float(np.sum(v))) - stop
 
             stop_event.terminal = True
             events = [stop_event]
             for i in np.flatnonzero(~empty):
+
                 def empties(_t, v, i=i):
                     return v[i] - CUTOFF * capacity[i]
 
@@ -351,11 +421,20 @@ class HandModel:
                 empties.direction = -1
                 events.append(empties)
 
-            def rhs(t, v):
+            def rhs(t, v, empty=empty):
                 return self.rates(t, v, empty)
 
-            result = solve_ivp(rhs, (t0, t_end), volumes, method="RK45", rtol=1e-7, atol=1e-6,
-                               events=events, dense_output=False, max_step=60.0)
+            result = solve_ivp(
+                rhs,
+                (t0, t_end),
+                volumes,
+                method="RK45",
+                rtol=1e-7,
+                atol=1e-6,
+                events=events,
+                dense_output=False,
+                max_step=60.0,
+            )
             times += list(result.t)
             for t, v in zip(result.t, result.y.T, strict=True):
                 self.rates(t, v, empty)
@@ -364,8 +443,12 @@ class HandModel:
             if result.status != 1:
                 raise RuntimeError("hand model: the stop draught was not reached")
             if result.t_events[0].size:
-                return {"time": float(result.t_events[0][0]), "t": np.array(times),
-                        "pump_flow": np.array(flows), "ballast": np.array(ballast)}
+                return {
+                    "time": float(result.t_events[0][0]),
+                    "t": np.array(times),
+                    "pump_flow": np.array(flows),
+                    "ballast": np.array(ballast),
+                }
             t0, volumes = float(result.t[-1]), result.y[:, -1].copy()
             # Every tank at its cut-off now (mirror-image tanks empty together) stops giving.
             empty |= volumes <= CUTOFF * capacity * (1.0 + 1e-9)
@@ -391,8 +474,11 @@ def old_physics(scenario: fd.Scenario) -> fd.Scenario:
 def engine_runs() -> dict:
     scenario = fd.load_scenario(SCENARIO)
     runs = {}
-    for name, sc in (("new", scenario), ("old", old_physics(scenario)),
-                     ("new_unmoored", dataclasses.replace(scenario, mooring=False))):
+    for name, sc in (
+        ("new", scenario),
+        ("old", old_physics(scenario)),
+        ("new_unmoored", dataclasses.replace(scenario, mooring=False)),
+    ):
         ds = fd.simulate(sc, progress=False)
         assert ds.attrs["status"] == "completed", ds.attrs["message"]
         runs[name] = ds
@@ -428,39 +514,55 @@ def test_deballasting_time_against_the_hand_network_calculation() -> None:
     for name in ("new", "old"):
         t_engine = float(engine[name]["time"].values[-1])
         t_hand = hand[name]["time"]
-        print(f"[ measured ] de-ballasting time ({name} physics): engine {t_engine:.1f} s, "
-              f"hand {t_hand:.1f} s ({(t_engine / t_hand - 1.0) * 100:+.3f} %)")
+        print(
+            f"[ measured ] de-ballasting time ({name} physics): engine {t_engine:.1f} s, "
+            f"hand {t_hand:.1f} s ({(t_engine / t_hand - 1.0) * 100:+.3f} %)"
+        )
         assert t_engine == pytest.approx(t_hand, rel=1e-2)
+    # Without the mooring lines' pull (which the hand model leaves out) the remaining terms
+    # it leaves out are below 1e-4 (the module docstring): 0.1 %.
     t_unmoored = float(engine["new_unmoored"]["time"].values[-1])
-    print(f"[ measured ] without mooring: engine {t_unmoored:.1f} s "
-          f"({(t_unmoored / hand['new']['time'] - 1.0) * 100:+.3f} % from the hand model)")
+    print(
+        f"[ measured ] without mooring: engine {t_unmoored:.1f} s "
+        f"({(t_unmoored / hand['new']['time'] - 1.0) * 100:+.3f} % from the hand model)"
+    )
+    assert t_unmoored == pytest.approx(hand["new"]["time"], rel=1e-3)
     before, after = (float(engine[n]["time"].values[-1]) for n in ("old", "new"))
-    print(f"[ measured ] entrance/exit losses and run-out: {before:.0f} s → {after:.0f} s "
-          f"({(after / before - 1.0) * 100:+.1f} %)")
+    print(
+        f"[ measured ] entrance/exit losses and run-out: {before:.0f} s → {after:.0f} s "
+        f"({(after / before - 1.0) * 100:+.1f} %)"
+    )
     assert after > before
 
 
 @pytest.mark.slow
 def test_pumps_run_out_and_do_not_cavitate() -> None:
-    """The run-out flag where the flow exceeds Q_max, the flow within (1 + β) Q_max; no
-    cavitation (NPSH_a > NPSH_r throughout); FP/FS mirror AS/AP (the half-turn symmetry)."""
+    """The run-out holds the flow at Q_max; no pump cavitates; FP/FS mirror AS/AP.
+
+    Where the run-out flag is set the flow is Q_max (within the engine's band, 0.1 % of
+    Q_max), never above it; NPSH_a > NPSH_r throughout; FP/FS mirror AS/AP (the half-turn
+    symmetry).
+    """
     ds = engine_runs()["new"]
     flow = ds["pump_flow"].values
     runout = ds["pump_runout"].values.astype(bool)
     q_max = RUNOUT_RATIO * 2400.0 / 3600.0
-    np.testing.assert_array_equal(runout, flow > q_max)
     assert runout.any(axis=0).all()
-    assert flow.max() < (1.0 + RUNOUT_BAND) * q_max
+    assert flow.max() <= q_max * (1.0 + 1e-9)
+    np.testing.assert_allclose(flow[runout], q_max, rtol=1e-3)
     assert not ds["pump_cavitating"].values.astype(bool).any()
     margin = ds["pump_npsh_available"].values - ds["pump_npsh_required"].values
-    print(f"[ measured ] smallest NPSH margin {margin.min():.2f} m; largest pump flow "
-          f"{flow.max():.4f} m³/s (run-out {q_max:.4f}); run-out active "
-          f"{runout[:, 0].mean() * 100:.0f} % of the outputs")
+    print(
+        f"[ measured ] smallest NPSH margin {margin.min():.2f} m; largest pump flow "
+        f"{flow.max():.4f} m³/s (run-out {q_max:.4f}); run-out active "
+        f"{runout[:, 0].mean() * 100:.0f} % of the outputs"
+    )
     assert margin.min() > 0.0
     names = list(ds["pump"].values)
     for a, b in (("AP.pump", "FS.pump"), ("AS.pump", "FP.pump")):
-        np.testing.assert_allclose(flow[:, names.index(a)], flow[:, names.index(b)],
-                                   rtol=1e-5, atol=1e-6)
+        np.testing.assert_allclose(
+            flow[:, names.index(a)], flow[:, names.index(b)], rtol=1e-5, atol=1e-6
+        )
     hand = hand_runs()["new"]
     hand_max = float(np.max(hand["pump_flow"]))
     print(f"[ measured ] largest pump flow: engine {flow.max():.4f}, hand {hand_max:.4f} m³/s")

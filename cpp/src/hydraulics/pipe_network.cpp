@@ -88,61 +88,87 @@ inline void one_sided(double d, double p, double n, double band, double& gamma,
   dgamma = (p - n) * ds / band;
 }
 
-// m(u) of the pump limits: 0 (u ≤ 0), u² (0 < u ≤ 1), 2u − 1 (u > 1); C¹, slope ≤ 2.
-inline void breakdown(double u, double& m, double& dm) {
-  if (u <= 0.0) {
-    m = 0.0;
-    dm = 0.0;
-  } else if (u <= 1.0) {
-    m = u * u;
-    dm = 2.0 * u;
-  } else {
-    m = 2.0 * u - 1.0;
-    dm = 2.0;
+// C¹ smooth minimum of a and b over the band ε (> 0): exactly min(a, b) where |a − b| ≥ ε,
+// a − (ε − (b − a))²/(4ε) between; the weights ∂/∂a and ∂/∂b (they sum to 1).
+inline double smooth_min(double a, double b, double eps, double& da, double& db) {
+  const double d = b - a;
+  if (d >= eps) {
+    da = 1.0;
+    db = 0.0;
+    return a;
   }
+  if (d <= -eps) {
+    da = 0.0;
+    db = 1.0;
+    return b;
+  }
+  const double w = (eps - d) / (2.0 * eps);
+  da = 1.0 - w;
+  db = w;
+  return a - (eps - d) * (eps - d) / (4.0 * eps);
 }
 
 struct PumpEvaluation {
-  double head = 0.0;       // H_eff, m
-  double dhead_dq = 0.0;   // ∂H_eff/∂Q
-  double dhead_dhs = 0.0;  // ∂H_eff/∂h_s (suction head)
+  double r = 0.0;          // the pump's row
+  double dr_dq = 0.0;      // ∂r/∂Q
+  double dr_dfrom = 0.0;   // ∂r/∂h_from (h_from = h_s, the suction head)
+  double dr_dto = 0.0;     // ∂r/∂h_to
+  double head = 0.0;       // H_eff = H(Q) − (a − r): the head the pump gives, m
   double npsh_available = 0.0, npsh_required = 0.0;  // m
   bool runout = false, cavitating = false;
 };
 
-// The pump's head at speed n, flow q, suction head h_s and elevation z_p (the file comment of
-// pipe_network.hpp: the curve, the run-out and the cavitation breakdowns).
+// The pump's row at speed n, flow q, head difference d = h_from − h_to, suction head h_s and
+// elevation z_p (the file comment of pipe_network.hpp): r = smin(smin(a, b_run), b_cav) with
+// a = d + H(Q) (the curve), b_run = 10 n²H₀ (1 − Q/(n Q_max)) (the run-out) and
+// b_cav = NPSH_a − NPSH_r(Q) (the suction), over the band ε = limit_band n²H₀.
 PumpEvaluation evaluate_pump(const NetworkOptions& o, const LinkModel& link, double n, double q,
-                             double h_s, double z_p) {
+                             double d, double h_s, double z_p, bool limits = true) {
   PumpEvaluation e;
   double phi = 0.0, dphi = 0.0;
   regularised_square(q, link.q_epsilon, phi, dphi);
-  e.head = n * n * link.shutoff_head + n * link.head_linear * q + link.head_quadratic * phi;
-  e.dhead_dq = n * link.head_linear + link.head_quadratic * dphi;
-  const double rho_g = o.density * o.g;
-  e.npsh_available = (o.atmospheric_pressure - o.vapour_pressure) / rho_g + h_s - z_p;
+  const double curve = n * n * link.shutoff_head + n * link.head_linear * q +
+                       link.head_quadratic * phi;
+  const double dcurve = n * link.head_linear + link.head_quadratic * dphi;
+  e.npsh_available = (o.atmospheric_pressure - o.vapour_pressure) / (o.density * o.g) + h_s - z_p;
   const double flow_ratio = q / link.rated_flow;
   e.npsh_required = 0.5 * link.npsh_required * (n * n + flow_ratio * flow_ratio);
-  if (!(n > 0.0)) return e;
+  const double a = d + curve;
+  e.r = a;
+  e.dr_dq = dcurve;
+  e.dr_dfrom = 1.0;
+  e.dr_dto = -1.0;
+  e.head = curve;
+  if (!(n > 0.0) || !limits) return e;  // a stopped pump: the passive resistance of its curve
   const double scale = n * n * link.shutoff_head;
-  {
-    const double limit = n * link.max_flow;
-    const double width = o.runout_band * limit;
-    double m = 0.0, dm = 0.0;
-    breakdown((q - limit) / width, m, dm);
-    e.head -= scale * m;
-    e.dhead_dq -= scale * dm / width;
-    e.runout = q > limit;
-  }
+  const double eps = o.limit_band * scale;
+  // Run-out: the curve continues vertically at n Q_max (b_run = 0 ⇔ Q = n Q_max); scaled so
+  // that the band ε spans 0.1 % of n Q_max.
+  const double limit = n * link.max_flow;
+  const double b_run = 10.0 * scale * (1.0 - q / limit);
+  const double db_run = -10.0 * scale / limit;
+  double wa = 0.0, wr = 0.0;
+  double r = smooth_min(a, b_run, eps, wa, wr);
+  double dr_dq = wa * dcurve + wr * db_run, dr_dfrom = wa, dr_dto = -wa;
+  e.runout = b_run < a;
+  // The flags name the limit that binds: the least of the three laws.
   if (link.npsh_required > 0.0) {
-    const double width = o.cavitation_band * link.npsh_required;
-    double m = 0.0, dm = 0.0;
-    breakdown((e.npsh_required - e.npsh_available) / width, m, dm);
-    e.head -= scale * m;
-    e.dhead_dq -= scale * dm / width * link.npsh_required * q / (link.rated_flow * link.rated_flow);
-    e.dhead_dhs += scale * dm / width;  // NPSH_a rises with h_s: the deficit falls
-    e.cavitating = e.npsh_available < e.npsh_required;
+    // Cavitation: the flow at which NPSH_a = NPSH_r (b_cav = 0), whatever head is left.
+    const double b_cav = e.npsh_available - e.npsh_required;
+    const double db_cav_dq = -link.npsh_required * q / (link.rated_flow * link.rated_flow);
+    double w1 = 0.0, wc = 0.0;
+    r = smooth_min(r, b_cav, eps, w1, wc);
+    dr_dq = w1 * dr_dq + wc * db_cav_dq;
+    dr_dfrom = w1 * dr_dfrom + wc;  // b_cav rises with h_s
+    dr_dto = w1 * dr_dto;
+    e.cavitating = b_cav < a && b_cav < b_run;
+    e.runout = e.runout && b_run <= b_cav;
   }
+  e.r = r;
+  e.dr_dq = dr_dq;
+  e.dr_dfrom = dr_dfrom;
+  e.dr_dto = dr_dto;
+  e.head = curve - (a - r);
   return e;
 }
 
@@ -170,12 +196,13 @@ LinkEvaluation evaluate_link(const PipeNetwork& network, const NetworkWorkspace&
   LinkEvaluation out;
   if (link.kind == LinkKind::kPump) {
     const PumpEvaluation e = evaluate_pump(
-        network.options, link, workspace.pump_speed[link.kind_index], q,
-        node_head(network, inputs, x, link.from), inputs.pump_elevation[link.kind_index]);
-    out.r = dh + e.head;
-    out.dr_dfrom = 1.0 + e.dhead_dhs;
-    out.dr_dto = -1.0;
-    out.dr_dq = e.dhead_dq;
+        network.options, link, workspace.pump_speed[link.kind_index], q, dh,
+        node_head(network, inputs, x, link.from), inputs.pump_elevation[link.kind_index],
+        workspace.pump_limits);
+    out.r = e.r;
+    out.dr_dfrom = e.dr_dfrom;
+    out.dr_dto = e.dr_dto;
+    out.dr_dq = e.dr_dq;
     return out;
   }
   double resistance = 0.0, dresistance = 0.0;
@@ -221,11 +248,13 @@ LinkEvaluation evaluate_link(const PipeNetwork& network, const NetworkWorkspace&
   const double kappa = workspace.link_kappa[l];
   const double open = check * kappa + link.leak_factor;
   const double a = gate * open;
-  const double driving = d - boundary;  // D − R_b(Q): the head left for the link's own loss
-  out.r = a * driving - resistance;
-  out.dr_dfrom = a + (dgate * open + gate * dcheck * kappa) * driving;
+  // The boundary loss weighs with the link's opening κ + κ_leak but not with its one-sided
+  // factors (so a·D stays monotone in D): open, (κ + κ_leak)(D − R_b) = R; gated, R + κ R_b = 0.
+  const double weight = kappa + link.leak_factor;
+  out.r = a * d - resistance - weight * boundary;
+  out.dr_dfrom = a + (dgate * open + gate * dcheck * kappa) * d;
   out.dr_dto = -out.dr_dfrom;
-  out.dr_dq = -a * dboundary - dresistance;
+  out.dr_dq = -dresistance - weight * dboundary;
   return out;
 }
 
@@ -288,8 +317,7 @@ PipeNetwork build_pipe_network(const NetworkSpec& spec) {
   require_option_positive("closed_link_conductance", o.closed_link_conductance);
   require_option_positive("density", o.density);
   require_option_positive("atmospheric_pressure", o.atmospheric_pressure);
-  require_option_positive("runout_band", o.runout_band);
-  require_option_positive("cavitation_band", o.cavitation_band);
+  require_option_positive("limit_band", o.limit_band);
   if (!std::isfinite(o.vapour_pressure) || o.vapour_pressure < 0.0 ||
       !(o.vapour_pressure < o.atmospheric_pressure)) {
     throw InputError("network options: vapour_pressure " + format_number(o.vapour_pressure) +
@@ -767,8 +795,10 @@ void pump_heads(const PipeNetwork& network, const NetworkInputs& inputs,
   for (int p = 0; p < network.pump_count(); ++p) {
     const int l = network.pump_links[p];
     const LinkModel& link = network.links[l];
+    const double h_s = node_head(network, inputs, x, link.from);
     heads[p] = evaluate_pump(network.options, link, effective_pump_speed(inputs, p), x[l],
-                             node_head(network, inputs, x, link.from), inputs.pump_elevation[p])
+                             h_s - node_head(network, inputs, x, link.to), h_s,
+                             inputs.pump_elevation[p])
                    .head;
   }
 }
@@ -781,9 +811,10 @@ void pump_conditions(const PipeNetwork& network, const NetworkInputs& inputs,
   for (int p = 0; p < network.pump_count(); ++p) {
     const int l = network.pump_links[p];
     const LinkModel& link = network.links[l];
+    const double h_s = node_head(network, inputs, x, link.from);
     const PumpEvaluation e =
         evaluate_pump(network.options, link, effective_pump_speed(inputs, p), x[l],
-                      node_head(network, inputs, x, link.from), inputs.pump_elevation[p]);
+                      h_s - node_head(network, inputs, x, link.to), h_s, inputs.pump_elevation[p]);
     npsh_available[p] = e.npsh_available;
     npsh_required[p] = e.npsh_required;
     runout[p] = e.runout ? 1.0 : 0.0;
@@ -825,6 +856,14 @@ void initial_state(const PipeNetwork& network, const NetworkInputs& inputs,
         x[l] = effective_pump_speed(inputs, link.kind_index) * network.pump_rated_flow[link.kind_index];
         break;
       case LinkKind::kOrifice: x[l] = 0.0; break;
+      case LinkKind::kValve: {
+        // A closed valve starts at zero flow (EPANET's QZERO for closed links).
+        double kappa = 0.0, dkappa = 0.0;
+        valve_kappa(network, link.kind_index, effective_valve_opening(inputs, link.kind_index),
+                    kappa, dkappa);
+        x[l] = kappa > 0.0 ? link.area * 1.0 : 0.0;
+        break;
+      }
       default: x[l] = link.area * 1.0; break;
     }
   }

@@ -128,7 +128,8 @@ struct SteadySolver::Impl {
         link_dr_dd(net.link_count()),
         head_step(net.junction_count()),
         schur_values(0),
-        correction(net.state_size()) {
+        correction(net.state_size()),
+        start(net.state_size()) {
     const int nl = net.link_count(), nj = net.junction_count();
     // Full Jacobian for the general (LU) path.
     std::vector<Eigen::Triplet<double>> triplets;
@@ -381,6 +382,7 @@ struct SteadySolver::Impl {
   std::vector<int> offdiagonal_slot;            // per link: slot of S_ij or −1
   Eigen::VectorXd link_dr_dq, link_dr_dd, head_step, schur_values;
   Eigen::VectorXd correction;  // chord estimate of the error
+  Eigen::VectorXd start;       // the caller's start (for the fallbacks)
   StaticLdlt ldlt;
   bool use_schur = true;  // which factorisation holds J
 };
@@ -412,17 +414,34 @@ SteadyReport SteadySolver::solve(const NetworkInputs& inputs, Eigen::Ref<Eigen::
   s.weights.head(net.link_count()).setOnes();
   s.weights.tail(net.junction_count()).setConstant(options.continuity_scale);
 
-  // From the given start; a start that fails, or stalls (the line search cutting every step:
-  // a pump's breakdown or a closed gate far from the start's state), is retried once from
-  // EPANET's start (steady_solver.hpp).
+  // From the given start; then, if that start fails or stalls, the fallbacks of
+  // steady_solver.hpp: from the same start the curves alone, then the limits again from their
+  // solution; last, from EPANET's start.
+  s.start = x;
+  s.workspace.pump_limits = true;
   SteadyReport report = s.newton(inputs, x, options, true);
   if (report.status == SteadyStatus::kConverged) return report;
-  const int spent = report.iterations;
+  int spent = report.iterations;
+  if (net.pump_count() > 0) {
+    x = s.start;
+    s.workspace.pump_limits = false;
+    report = s.newton(inputs, x, options, false);
+    s.workspace.pump_limits = true;
+    spent += report.iterations;
+    if (report.status == SteadyStatus::kConverged) {
+      report = s.newton(inputs, x, options, true);
+      spent += report.iterations;
+      if (report.status == SteadyStatus::kConverged) {
+        report.iterations = spent;
+        return report;
+      }
+    }
+  }
   initial_state(net, inputs, x);
   report = s.newton(inputs, x, options, false);
   report.iterations += spent;
   if (report.status != SteadyStatus::kConverged) {
-    report.message += " (also from a cold start)";
+    report.message += " (also by the fallbacks)";
   }
   return report;
 }

@@ -90,15 +90,6 @@ SteadySolution solve(const PipeNetwork& net, const NetworkInputs& in) {
   return s;
 }
 
-// A root of a x² + b x + c = 0 (a ≠ 0) in [low, high], NaN when there is none.
-double root_in(double a, double b, double c, double low, double high) {
-  const double d = std::sqrt(b * b - 4.0 * a * c);
-  for (double x : {(-b + d) / (2.0 * a), (-b - d) / (2.0 * a)}) {
-    if (x >= low && x <= high) return x;
-  }
-  return std::nan("");
-}
-
 struct Conditions {
   double npsh_available, npsh_required, runout, cavitating;
 };
@@ -165,52 +156,29 @@ TEST(BoundaryLosses, DefaultsAreASharpEntranceAndASubmergedExit) {
 
 // --- run-out -----------------------------------------------------------------------------------
 
-// The flow of a pump alone between a tank (head 0) and an outlet (head h_o): H_eff(Q) = h_o.
-// Closed form of H_eff = n²H₀ − 6 (Q/Q_r)² − n²H₀ m(u), u = (Q − nQ_m)/(β n Q_m): with
-// Q = nQ_m (1 + βu) and k = nQ_m/Q_r, the quadratic piece m = u² gives
-//   (6k²β² + n²H₀) u² + 12k²β u + 6k² − n²H₀ + h_o = 0,
-// the linear piece m = 2u − 1
-//   6k²β² u² + (12k²β + 2n²H₀) u + 6k² − 2n²H₀ + h_o = 0.
-double runout_flow(double n, double h_o, double q_max, double beta) {
-  const double h0 = 18.0 * n * n, k = n * q_max / kRated;
-  double u = root_in(6 * k * k * beta * beta + h0, 12 * k * k * beta, 6 * k * k - h0 + h_o, 0.0,
-                     1.0);
-  if (std::isnan(u)) {
-    u = root_in(6 * k * k * beta * beta, 12 * k * k * beta + 2 * h0, 6 * k * k - 2 * h0 + h_o,
-                1.0, 1e6);
-  }
-  EXPECT_TRUE(std::isfinite(u)) << n << " " << h_o;
-  return n * q_max * (1.0 + beta * u);
-}
-
-TEST(Runout, FlowBeyondTheCurvesRangeIsLimited) {
-  // Reference: the closed form above. The parabola alone would run out to Q_r √((18 − h_o)/6):
-  // 1.31 m³/s at h_o = −5 m (the sea below the tank: gravity helps). With the limit the flow
-  // stays within (1 + β) n Q_max while the head surplus at n Q_max is below n² H₀ (the
-  // quadratic piece), and the run-out flag is set. Tolerance 1e-9 relative (Q_ε = 1e-6 Q_r
-  // moves the curve by a₂ Q_ε²/2 ≈ 1e-11 m).
+TEST(Runout, FlowBeyondTheCurvesRangeIsHeldAtTheRunOut) {
+  // A pump alone between a tank (head 0) and an outlet (head h_o): on its curve the flow would
+  // be Q_r √((18 n² − h_o)/6), 1.31 m³/s at h_o = −5 m (the sea below the tank: gravity
+  // helps), far beyond the curve's valid range. The curve continues vertically at n Q_max
+  // (0.8 n m³/s, the default 1.2 Q_r): the flow is n Q_max, the head the pump gives h_o − 0
+  // (less than its curve's H(n Q_max)), and the run-out flag is set. Exact where the head the
+  // curve would give at n Q_max exceeds h_o by more than the smoothing band ε = 0.01 n²H₀ (every
+  // case here); tolerance 1e-12 relative (the solve tolerance over the law's slope).
   NetworkSpec spec;
   spec.nodes = {node("T", NodeKind::kTank), node("O", NodeKind::kOutlet)};
   spec.links = {pump("p", "T", "O", 0.0)};
   const PipeNetwork net = build_pipe_network(spec);
   EXPECT_NEAR(net.pump_max_flow[0], 0.8, 1e-12);  // the default, 1.2 × rated
-  const double beta = net.options.runout_band;
   for (double n : {1.0, 0.8}) {
     for (double h_o : {-5.0, -40.0, 5.0}) {
+      const double curve_at_limit = 18.0 * n * n - 6.0 * std::pow(n * 0.8 / kRated, 2);
+      ASSERT_GT(curve_at_limit - h_o, 0.01 * 18.0 * n * n);
       NetworkInputs in = default_inputs(net);
       in.boundary_head << 0.0, h_o;
       in.pump_speed << n;
       const SteadySolution s = solve(net, in);
-      const double q = runout_flow(n, h_o, 0.8, beta);
-      EXPECT_NEAR(s.state[0], q, 1e-9 * q) << n << " " << h_o;
-      EXPECT_GT(s.state[0], n * 0.8);
-      const double unlimited = kRated * std::sqrt((18.0 * n * n - h_o) / 6.0);
-      EXPECT_LT(s.state[0], unlimited);
-      const double k = n * 0.8 / kRated;
-      if (h_o >= -6.0 * k * k * (1.0 + beta) * (1.0 + beta)) {
-        // the quadratic piece (u ≤ 1): within the band
-        EXPECT_LT(s.state[0], (1.0 + beta) * n * 0.8) << n << " " << h_o;
-      }
+      EXPECT_NEAR(s.state[0], n * 0.8, 1e-12 * n) << n << " " << h_o;
+      EXPECT_LT(s.state[0], kRated * std::sqrt((18.0 * n * n - h_o) / 6.0));
       EXPECT_EQ(conditions(net, in, s.state).runout, 1.0);
       Eigen::VectorXd heads(1);
       pump_heads(net, in, s.state, heads);
@@ -232,6 +200,36 @@ TEST(Runout, FlowBeyondTheCurvesRangeIsLimited) {
   EXPECT_EQ(conditions(net, in, stopped.state).runout, 0.0);
 }
 
+TEST(Runout, TheLimitIsSmoothAcrossItsBand) {
+  // Sweeping the outlet head through the point where the curve reaches n Q_max (h_o = H(0.8)
+  // = 9.36 m): the flow is continuous and monotone, n Q_max where the curve would give more
+  // than ε above h_o, on the curve where it gives less than ε below, and in between at most
+  // the smaller of the two (the smooth minimum lies below both laws), by less than 1e-3 m³/s.
+  NetworkSpec spec;
+  spec.nodes = {node("T", NodeKind::kTank), node("O", NodeKind::kOutlet)};
+  spec.links = {pump("p", "T", "O", 0.0)};
+  const PipeNetwork net = build_pipe_network(spec);
+  NetworkInputs in = default_inputs(net);
+  const double h_limit = 18.0 - 6.0 * std::pow(0.8 / kRated, 2), eps = 0.01 * 18.0;
+  double previous = 1e9;
+  for (int i = 0; i <= 100; ++i) {
+    const double dh = -0.5 + 0.01 * i;
+    in.boundary_head << 0.0, h_limit + dh;
+    const double q = solve(net, in).state[0];
+    const double on_curve = kRated * std::sqrt((18.0 - h_limit - dh) / 6.0);
+    EXPECT_LE(q, previous + 1e-12) << dh;
+    previous = q;
+    if (dh <= -eps) {
+      EXPECT_NEAR(q, 0.8, 1e-12) << dh;
+    }
+    if (dh >= 1.01 * eps) {
+      EXPECT_NEAR(q, on_curve, 1e-9) << dh;
+    }
+    EXPECT_LE(q, std::min(0.8, on_curve) + 1e-12) << dh;
+    EXPECT_GE(q, std::min(0.8, on_curve) - 1e-3) << dh;
+  }
+}
+
 TEST(Runout, MaxFlowFromTheSpec) {
   NetworkSpec spec;
   spec.nodes = {node("T", NodeKind::kTank), node("O", NodeKind::kOutlet)};
@@ -239,8 +237,7 @@ TEST(Runout, MaxFlowFromTheSpec) {
   const PipeNetwork net = build_pipe_network(spec);
   NetworkInputs in = default_inputs(net);
   in.boundary_head << 0.0, -5.0;
-  const double q = runout_flow(1.0, -5.0, 0.9, net.options.runout_band);
-  EXPECT_NEAR(solve(net, in).state[0], q, 1e-9 * q);
+  EXPECT_NEAR(solve(net, in).state[0], 0.9, 1e-12);
 }
 
 // --- NPSH --------------------------------------------------------------------------------------
@@ -250,46 +247,39 @@ double atmospheric_margin(const NetworkOptions& o) {
   return (o.atmospheric_pressure - o.vapour_pressure) / (o.density * o.g);
 }
 
-TEST(Npsh, CavitationLimitsTheFlowToWhereNpshAvailableMeetsRequired) {
+TEST(Npsh, CavitationHoldsTheFlowWhereNpshAvailableMeetsRequired) {
   // A pump drawing straight from a tank (head h_T = 0; no line, so NPSH_a = A + h_T − z_p,
   // A = (p_atm − p_v)/(ρg) = 9.91 m) set z_p = 3 m above the tank's surface, delivering to an
-  // outlet at head 0; NPSH_R = 8 m; the run-out far away (2 m³/s). Without cavitation it would
-  // run at x = (Q/Q_r)² = 3. NPSH_r = 8 (n² + x)/2 reaches NPSH_a at x* = 2 NPSH_a/8 − n²; the
-  // head then breaks down, H_eff = n²H₀ − 6x − n²H₀ w², w = (NPSH_r − NPSH_a)/(0.1 NPSH_R) =
-  // α x + w₀, α = 1/(2·0.1), w₀ = (NPSH_R n²/2 − NPSH_a)/(0.1 NPSH_R): a quadratic in x,
-  //   −n²H₀ α² x² − (6 + 2 n²H₀ α w₀) x + n²H₀ (1 − w₀²) − h_o = 0,
-  // taken on the piece 0 < w ≤ 1. The flow sits just above the cavitation limit: NPSH_r −
-  // NPSH_a = 0.1 NPSH_R w ≤ 0.8 m. Tolerance 1e-9 relative.
+  // outlet at head 0; NPSH_R = 8 m; the run-out far away (2 m³/s). On its curve it would run at
+  // x = (Q/Q_r)² = 3 n², where NPSH_r = 8 (n² + x)/2 far exceeds NPSH_a. The flow is held where
+  // NPSH_a = NPSH_r: x = 2 NPSH_a/8 − n², exactly (the curve's head there exceeds what the
+  // outlet needs by more than the band ε); the head it gives is 0, less than its curve's.
+  // Tolerance 1e-12 relative.
   NetworkSpec spec;
   spec.nodes = {node("T", NodeKind::kTank), node("O", NodeKind::kOutlet)};
   spec.links = {pump("p", "T", "O", 8.0, 2.0)};
   const PipeNetwork net = build_pipe_network(spec);
   const double margin = atmospheric_margin(net.options);
   EXPECT_NEAR(margin, (101325.0 - 1700.0) / (1025.0 * kG), 1e-12);
-  const double c = net.options.cavitation_band;
   for (double n : {1.0, 0.9}) {
     NetworkInputs in = default_inputs(net);
     in.boundary_head << 0.0, 0.0;
     in.pump_speed << n;
     in.pump_elevation << 3.0;
     const double available = margin - 3.0;
-    const double h0 = 18.0 * n * n, alpha = 1.0 / (2.0 * c);
-    const double w0 = (8.0 * n * n / 2.0 - available) / (c * 8.0);
-    const double x_star = 2.0 * available / 8.0 - n * n;
-    const double x = root_in(-h0 * alpha * alpha, -(6.0 + 2.0 * h0 * alpha * w0),
-                             h0 * (1.0 - w0 * w0), x_star, x_star + 1.0 / alpha);
-    ASSERT_TRUE(std::isfinite(x)) << n;
+    const double x = 2.0 * available / 8.0 - n * n;
+    ASSERT_GT(18.0 * n * n - 6.0 * x, 0.01 * 18.0 * n * n);
     const SteadySolution s = solve(net, in);
     const double q = kRated * std::sqrt(x);
-    EXPECT_NEAR(s.state[0], q, 1e-9 * q) << n;
+    EXPECT_NEAR(s.state[0], q, 1e-12 * q) << n;
     const Conditions k = conditions(net, in, s.state);
     EXPECT_NEAR(k.npsh_available, available, 1e-12);
-    EXPECT_NEAR(k.npsh_required, 8.0 * (n * n + x) / 2.0, 1e-8);
-    EXPECT_GT(k.npsh_required, k.npsh_available);
-    EXPECT_LE(k.npsh_required - k.npsh_available, 0.1 * 8.0);
+    EXPECT_NEAR(k.npsh_required, available, 1e-10);
     EXPECT_EQ(k.cavitating, 1.0);
     EXPECT_EQ(k.runout, 0.0);
-    EXPECT_LT(s.state[0], kRated * std::sqrt(18.0 * n * n / 6.0));  // less than uncavitated
+    Eigen::VectorXd heads(1);
+    pump_heads(net, in, s.state, heads);
+    EXPECT_NEAR(heads[0], 0.0, 1e-9);
   }
   // The pump 8 m below the tank's surface (a flooded suction): NPSH_a = 17.9 m exceeds
   // NPSH_r = 8 (1 + 3)/2 = 16 m at its uncavitated point, so it runs on its curve, x = 3.
@@ -304,10 +294,10 @@ TEST(Npsh, CavitationLimitsTheFlowToWhereNpshAvailableMeetsRequired) {
 TEST(Npsh, SuctionLineLossesLowerTheNpshAvailable) {
   // Tank (head h_T = 1 m) → DN300 check valve (K 1.3, entrance 0.5) → junction S → pump
   // (z_p = 0, NPSH_R 6 m) → outlet at head 2 m. The suction head h_S = h_T − k_s x with
-  // k_s = 1.8 Q_r²/(2gA²), x = (Q/Q_r)², so NPSH_a = A + h_T − z_p − k_s x and the pump row
-  // h_S − h_O + H_eff = 0 reads n²H₀ − 6x − n²H₀ w² = h_O − h_T + k_s x with
-  // w = ((6/2)(n² + x) − A − h_T + z_p + k_s x)/(0.1·6) = α x + w₀: a quadratic in x again.
-  // The pump row depends on h_S beyond h_S − h_O (its NPSH): the solver takes its LU path.
+  // k_s = 1.8 Q_r²/(2gA²), x = (Q/Q_r)², so NPSH_a = A + h_T − z_p − k_s x, and the flow is
+  // held where it meets NPSH_r = 6 (1 + x)/2: x = (A + h_T − z_p − 3)/(k_s + 3). The pump's
+  // row then depends on h_S alone (its NPSH): the solver takes its LU path. Tolerance 1e-8
+  // relative (the check valve's regularised Q|Q|, (v_ε/v)²/2).
   NetworkSpec spec;
   spec.nodes = {node("T", NodeKind::kTank), node("S"), node("O", NodeKind::kOutlet)};
   spec.links = {check_valve("cv", "T", "S", 0.3, 1.3), pump("p", "S", "O", 6.0, 2.0)};
@@ -318,19 +308,15 @@ TEST(Npsh, SuctionLineLossesLowerTheNpshAvailable) {
   const double area = 0.25 * kPi * 0.09;
   const double ks = 1.8 * kRated * kRated / (2.0 * kG * area * area);
   const double a0 = atmospheric_margin(net.options) + 1.0;  // A + h_T − z_p
-  const double c = net.options.cavitation_band, h0 = 18.0;
-  const double alpha = (3.0 + ks) / (c * 6.0), w0 = (3.0 - a0) / (c * 6.0);
-  const double x_star = -w0 / alpha;
-  const double x = root_in(-h0 * alpha * alpha, -(6.0 + ks + 2.0 * h0 * alpha * w0),
-                           h0 * (1.0 - w0 * w0) - 1.0, x_star, x_star + 1.0 / alpha);
-  ASSERT_TRUE(std::isfinite(x));
+  const double x = (a0 - 3.0) / (ks + 3.0);
   const SteadySolution s = solve(net, in);
   const double q = kRated * std::sqrt(x);
-  EXPECT_NEAR(s.state[0], q, 1e-7 * q);
-  EXPECT_NEAR(s.state[1], q, 1e-7 * q);
+  EXPECT_NEAR(s.state[0], q, 1e-8 * q);
+  EXPECT_NEAR(s.state[1], q, 1e-8 * q);
   EXPECT_NEAR(s.state[2], 1.0 - ks * x, 1e-7);  // h_S
   const Conditions k = conditions(net, in, s.state);
   EXPECT_NEAR(k.npsh_available, a0 - ks * x, 1e-7);
+  EXPECT_NEAR(k.npsh_available, k.npsh_required, 1e-9);
   EXPECT_EQ(k.cavitating, 1.0);
 }
 
@@ -338,15 +324,11 @@ TEST(Npsh, APumpRunningDryHoldsItsSuctionAtTheCavitationLimit) {
   // Tank T (head −1.6 m) → valve → J → DN300 → S → pump (NPSH_R 8 m, z_p = −1.6 m) → non-return
   // valve → DN400 → outlet (head 0), pumping; then T's gate closes (it is empty: outflow factor
   // 0, which also stops the closed links' leak), the pump keeps running against nothing. The
-  // flow is 0, and the pump row alone sets the suction head: h_S − h_O + H₀ − H₀ m(w) = 0 with
-  // w = (NPSH_R/2 − A − h_S + z_p)/(0.1 NPSH_R), i.e. on the quadratic piece
-  //   H₀ w² + 0.1 NPSH_R w − (NPSH_R/2 − A + z_p − h_O + H₀) = 0,
-  // h_S = NPSH_R/2 − A + z_p − 0.1 NPSH_R w: the suction stays where the water cavitates
-  // (NPSH_a just below NPSH_r(0) = NPSH_R/2), not at h_O − H₀ (a vacuum the water cannot
-  // hold). The solve starts warm from the pumping state, far from this one (it restarts from
-  // EPANET's start when that start stalls: steady_solver.hpp). Tolerance 1e-6 m: the flow is
-  // resolved to ~1e-12 m³/s, which the non-return valve (nearly shut, its leak conductance
-  // 1e-6 m²/s) turns into h_P − h_O = Q/g_leak ~ 1e-6 m.
+  // flow is 0 and the suction head settles where the water cavitates, NPSH_a = NPSH_r(0) =
+  // NPSH_R/2: h_S = NPSH_R/2 − A + z_p = −7.51 m, not at h_O − H₀ = −18 m (a vacuum the
+  // water cannot hold). The solve starts warm from the pumping state. Tolerance 1e-6 m: the
+  // flow is resolved to ~1e-12 m³/s, which the non-return valve (nearly shut, its leak
+  // conductance 1e-6 m²/s) turns into h_P − h_O = Q/g_leak ~ 1e-6 m.
   NetworkSpec spec;
   spec.nodes = {node("T", NodeKind::kTank), node("J"), node("S"), node("P"), node("N"),
                 node("O", NodeKind::kOutlet)};
@@ -371,17 +353,14 @@ TEST(Npsh, APumpRunningDryHoldsItsSuctionAtTheCavitationLimit) {
   const SteadyReport report = solver.solve(in, x);
   ASSERT_EQ(report.status, SteadyStatus::kConverged) << report.message;
   EXPECT_NEAR(x[2], 0.0, 1e-12);
-  const double a = atmospheric_margin(net.options), c = 0.1 * 8.0;
-  const double w = root_in(18.0, c, -(4.0 - a - 1.6 - 0.0 + 18.0), 0.0, 1.0);
-  ASSERT_TRUE(std::isfinite(w));
-  const double h_s = 4.0 - a - 1.6 - c * w;
+  const double h_s = 4.0 - atmospheric_margin(net.options) - 1.6;
   EXPECT_NEAR(x[net.link_count() + net.node_unknown[net.node_index("S")]], h_s, 1e-6);
   const Conditions k = conditions(net, in, x);
   EXPECT_EQ(k.cavitating, 1.0);
   EXPECT_NEAR(k.npsh_required, 4.0, 1e-12);
-  EXPECT_NEAR(k.npsh_available, 4.0 - c * w, 1e-6);
-  std::printf("dry-running pump: h_S %.4f m (a vacuum would be %.1f m), NPSH_a %.3f m, %d "
-              "iterations\n", h_s, -18.0, k.npsh_available, report.iterations);
+  EXPECT_NEAR(k.npsh_available, 4.0, 1e-6);
+  std::printf("dry-running pump: h_S %.4f m (a vacuum would be %.1f m), %d iterations\n", h_s,
+              -18.0, report.iterations);
 }
 
 TEST(Npsh, DefaultRuleAndOptions) {
@@ -478,8 +457,8 @@ TEST(Schema, LimitsErrors) {
 
 // Central differences of the residual in x and in the boundary heads against the analytic
 // Jacobian, h = 1e-7 (1 + |x|): truncation O(h² r''') and round-off O(ε r/h) both below 1e-7
-// of the entries' scale; the limits are C¹ (their second derivatives jump where a breakdown
-// starts), which adds O(h r'') only within h of such a kink — the states below avoid them.
+// of the entries' scale; the limits' smooth minima are C¹ (their second derivatives jump at
+// the edges of their bands), which adds O(h r'') only within h of such an edge.
 void expect_jacobian_matches(const PipeNetwork& net, const NetworkInputs& in,
                              const Eigen::VectorXd& x) {
   NetworkWorkspace ws(net);
@@ -566,13 +545,19 @@ TEST(Jacobian, NewTermsMatchCentralDifferences) {
   EXPECT_EQ(cav[0], 1.0);
   EXPECT_EQ(cav[1], 1.0);
   expect_jacobian_matches(k.net, k.in, at);
-  // The quadratic and linear pieces of both breakdowns, and reverse flows at the boundaries.
+  // Each law alone and the blends between them, and reverse flows at the boundaries.
   const int p1 = k.net.link_index("p1"), p2 = k.net.link_index("p2");
   Eigen::VectorXd x = at;
-  x[p1] = 0.95 * 0.8 * 1.02;            // run-out, quadratic piece (u = 0.4)
-  x[p2] = 0.75 * 1.5;                   // run-out, linear piece (u = 10)
-  x[head("S")] = -12.0;                 // a deep NPSH deficit: cavitation, linear piece
+  x[p2] = 0.75 * 1.5;    // far beyond run-out
+  x[head("S")] = -12.0;  // a deep NPSH deficit
   expect_jacobian_matches(k.net, k.in, x);
+  x = at;
+  x[head("P")] = 25.0;  // p1: the curve's law far below the others
+  for (double dq : {-2e-3, -3e-4, -5e-5, 5e-5, 3e-4, 2e-3}) {  // p1 across its run-out law
+    x[p1] = 0.95 * 0.8 * (1.0 + dq);
+    expect_jacobian_matches(k.net, k.in, x);
+  }
+  x = at;
   x[k.net.link_index("v1")] = -0.3;     // out of T1 (entrance) instead of into it
   x[k.net.link_index("out1")] = -0.2;   // out of O1 into the pipe
   x[k.net.link_index("flood")] = -0.1;  // into the sea chest (exit)

@@ -66,26 +66,32 @@
 /// diagrams 3-1 and 4-1; White, "Fluid Mechanics", 7th ed., §6.9. Written smoothly in the flow
 /// direction as R_b(Q) = (K_s φ(Q) + K_d Q²)/(2 g A²), with K_s = (K_out + K_in)/2 and K_d =
 /// ±(K_out − K_in)/2 (+ for flow into b): for |Q| ≫ Q_ε it is K_in or K_out times Q|Q|, and it is
-/// C^∞ and increasing in Q. It enters the link's row as r_l = a_l(D)·(D − R_b(Q)) − R_l(Q), so
-/// D = R_b(Q) + R_l(Q)/a: the boundary loss adds to the valve's K(θ) instead of being scaled by
-/// it, and a closed link still tends to Q = 0. Orifices (C_d already holds the jet's
+/// C^∞ and increasing in Q. It enters the link's row as r_l = a_l(D)·D − R_l(Q) − (κ_l +
+/// κ_leak,l)·R_b(Q): fully open, D = R_b(Q) + R_l(Q)/(κ + κ_leak), so the boundary loss adds to
+/// the valve's K(θ) instead of being scaled by it; a closed or gated link still tends to Q = 0;
+/// and a·D stays monotone in D (the one-sided factors do not multiply R_b). Orifices (C_d already holds the jet's
 /// contraction) and pumps (no bore; their nozzles are in the curve) have none.
 ///
-/// Pump limits (docs/physics.md §6). The curve's valid range ends at the run-out flow Q_max
-/// (`LinkSpec::max_flow`; default kDefaultRunoutRatio × rated flow), n Q_max at speed n
-/// (affinity). Beyond it the head falls steeply, by n² H₀ over a further `runout_band` × n Q_max:
-///   H_eff = H(Q, n) − n² H₀ · m((Q − n Q_max)/(β n Q_max)) − n² H₀ · m(w),
-/// with m(u) = 0 (u ≤ 0), u² (0 < u ≤ 1), 2u − 1 (u > 1) (C¹, its slope bounded), so the
-/// flow exceeds n Q_max by at most a few % whatever the system would take. The second term is
-/// the cavitation head breakdown: NPSH available at the pump's inlet (its `from` node, head h_s)
+/// Pump limits (docs/physics.md §6). A running pump (n > 0) delivers along its curve only
+/// within the curve's valid range and as long as its suction allows; its row is the smooth
+/// minimum of three laws, each in metres of head,
+///   r = smin(smin(a, b_run), b_cav),  a = D + H(Q, n)  (the curve: D = h_i − h_j),
+///   b_run = 10 n²H₀ (1 − Q/(n Q_max))  (run-out: zero at n Q_max),
+///   b_cav = NPSH_a − NPSH_r(Q, n)      (cavitation: zero where the suction just suffices),
+/// smin(a, b) = min(a, b) where |a − b| ≥ ε, a − (ε − (b − a))²/(4ε) between (C¹), ε =
+/// `limit_band` × n² H₀. So r = 0 is the curve while Q < n Q_max and NPSH_a > NPSH_r; else the
+/// flow is held at n Q_max (the curve continues vertically at its run-out flow Q_max,
+/// `LinkSpec::max_flow`, default kDefaultRunoutRatio × rated flow, n Q_max at speed n by
+/// affinity), or at the flow where NPSH_a = NPSH_r, whatever head the rest of the network
+/// would leave: the head the pump gives is then less than its curve's, H_eff = H − (a − r)
+/// (`pump_heads`). NPSH available at the pump's inlet (its `from` node, head h_s):
 ///   NPSH_a = (p_atm − p_v)/(ρ g) + h_s − z_p
 /// (z_p the pump's elevation in the earth frame, an input; h_s a total head that already holds
 /// every loss upstream of the inlet), NPSH required NPSH_r(Q, n) = NPSH_R (n² + (Q/Q_r)²)/2
-/// (NPSH_R at the rated point, `LinkSpec::npsh_required`; affinity-consistent, rising with
-/// flow, half of NPSH_R at shut-off), and w = (NPSH_r − NPSH_a)/(`cavitation_band` × NPSH_R):
-/// where NPSH_a < NPSH_r the head breaks down and the flow falls until NPSH_a ≈ NPSH_r. A
-/// stopped pump (n = 0) has neither limit. The pump's row then depends on h_s beyond h_s − h_t,
-/// so ∂r/∂h_from ≠ −∂r/∂h_to (the steady solver then factorises the full Jacobian).
+/// (NPSH_R at the rated point, `LinkSpec::npsh_required`, 0: not checked; affinity-consistent,
+/// rising with flow, half of NPSH_R at shut-off). A stopped pump (n = 0) has neither limit.
+/// Where b_cav weighs in, the row depends on h_s beyond h_s − h_j, so ∂r/∂h_from ≠ −∂r/∂h_to
+/// (the steady solver then factorises the full Jacobian).
 ///
 /// Valves: the table must reach π/2 (fully open) — a table that stops short is an error, not
 /// an extrapolation; below its smallest opening θ₁ > 0 the quartic to closed above (an entry
@@ -208,8 +214,9 @@ struct NetworkOptions {
   double atmospheric_pressure = 101325.0;///< p_atm on the free surfaces, Pa (NPSH)
   /// p_v, Pa (NPSH): fresh water at 15 °C, 1.705 kPa (IAPWS-IF97); sea water ~2 % lower
   double vapour_pressure = 1700.0;
-  double runout_band = 0.05;     ///< β: beyond n Q_max the head falls n²H₀ over β n Q_max
-  double cavitation_band = 0.1;  ///< NPSH deficit (× NPSH_R) over which the head falls n²H₀
+  /// ε of the pumps' smooth minima (the limits), as a fraction of n² H₀: their laws are exact
+  /// where they differ by more than ε
+  double limit_band = 0.01;
 };
 
 /// A network description: nodes, links, options. Validated by `build_pipe_network`.
@@ -346,6 +353,9 @@ struct NetworkWorkspace {
   explicit NetworkWorkspace(const PipeNetwork& network);
   Eigen::VectorXd link_kappa;  ///< κ per link at the current inputs
   Eigen::VectorXd pump_speed;  ///< effective n per pump
+  /// The pumps' run-out and cavitation limits act (true, the model); false: the curves alone,
+  /// a stage of the steady solver's fallback (steady_solver.hpp)
+  bool pump_limits = true;
 };
 
 /// Evaluates the residual rows r(x) (see the file comment). Allocates nothing.
@@ -372,14 +382,16 @@ void network_boundary_jacobian(const PipeNetwork& network, NetworkWorkspace& wor
                                const Eigen::Ref<const Eigen::VectorXd>& x,
                                Eigen::Ref<Eigen::VectorXd> values);
 
-/// Pump heads H_eff(Q, n, h_s) at the state (the curve less the run-out and cavitation
-/// breakdowns: the head the pump gives, h_to − h_from at a solution), m, per pump.
+/// Pump heads H_eff at the state (the curve less what the run-out and cavitation limits take:
+/// the head the pump gives, h_to − h_from at a solution), m, per pump.
 void pump_heads(const PipeNetwork& network, const NetworkInputs& inputs,
                 const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> heads);
 
 /// Per pump at the state: NPSH available and required (m; see the file comment), and the
-/// limits' flags (1 or 0): `runout` where a running pump's flow exceeds n Q_max, `cavitating`
-/// where a running pump (with NPSH_R > 0) has NPSH_a < NPSH_r. Allocates nothing.
+/// limits' flags (1 or 0), naming the law that binds a running pump (the least of the three):
+/// `runout` where it is b_run (the flow held at n Q_max), `cavitating` where it is b_cav
+/// (NPSH_R > 0: the flow held where NPSH_a = NPSH_r, the curve would need more). Allocates
+/// nothing.
 void pump_conditions(const PipeNetwork& network, const NetworkInputs& inputs,
                      const Eigen::Ref<const Eigen::VectorXd>& x,
                      Eigen::Ref<Eigen::VectorXd> npsh_available,
@@ -395,8 +407,8 @@ void boundary_inflows(const PipeNetwork& network, const Eigen::Ref<const Eigen::
 void node_heads(const PipeNetwork& network, const NetworkInputs& inputs,
                 const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> heads);
 
-/// A starting state: flows at 1 m/s in pipes and valves (pumps: n × rated flow, orifices: 0),
-/// heads at the mean boundary head (EPANET's start, Rossman 2000, §D).
+/// A starting state: flows at 1 m/s in pipes and open valves (closed valves and orifices: 0;
+/// pumps: n × rated flow), heads at the mean boundary head (EPANET's start, Rossman 2000, §D).
 void initial_state(const PipeNetwork& network, const NetworkInputs& inputs,
                    Eigen::Ref<Eigen::VectorXd> x);
 

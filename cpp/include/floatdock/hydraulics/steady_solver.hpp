@@ -27,11 +27,15 @@
 /// satisfied). The second test ends a warm start from a nearby solution after one
 /// factorisation.
 ///
-/// Restart: a start that does not converge — or stalls, the line search cutting four steps in
-/// a row below 1/32 (the linearisation of a strongly curved law far from the start: a pump's
-/// run-out or cavitation breakdown that the flow is leaving, after a tank's gate has closed) —
-/// is retried once from EPANET's start (`initial_state`), each attempt with `max_iterations`;
-/// the report counts the iterations of both.
+/// Fallbacks: a start that does not converge — or stalls, the line search cutting four steps
+/// in a row below 1/32 — is retried, each attempt with `max_iterations`: (1) from the same
+/// start with the pumps' limits off (their curves alone: pipe_network.hpp), then with the
+/// limits from that solution; (2) from EPANET's start (`initial_state`). The report counts the
+/// iterations of every attempt. (A limit law that binds — the flow held at a pump's run-out or
+/// at its cavitation limit — does not depend on the heads the way the curve does; when the
+/// supply of such a pump is cut, a tank's gate closing, Newton's linear model cannot see the
+/// pump leave its limit, and its steps are cut to nothing; the curves alone carry the solution
+/// to where the limits are resolved in a few steps.)
 
 #include <Eigen/Core>
 #include <memory>
@@ -85,7 +89,7 @@ class SteadySolver {
   SteadySolver& operator=(const SteadySolver&) = delete;
 
   /// Solves r(x) = 0 for `inputs` from the guess x (size state_size()), which is overwritten by
-  /// the last iterate (a failed or stalled start is retried from `initial_state`: file
+  /// the last iterate (a failed or stalled start is retried by the fallbacks of the file
   /// comment). Inputs are checked (InputError); numerical failure is a status.
   SteadyReport solve(const NetworkInputs& inputs, Eigen::Ref<Eigen::VectorXd> x,
                      const SteadyOptions& options = {});
