@@ -927,14 +927,6 @@ class NetworkOptions:
     def atmospheric_pressure(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def cavitation_band(self) -> float:
-        """
-        NPSH deficit (fraction of NPSH_R) over which the head falls n² H₀
-        """
-    @cavitation_band.setter
-    def cavitation_band(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def check_valve_band(self) -> float:
         """
         m
@@ -983,6 +975,14 @@ class NetworkOptions:
     def kinematic_viscosity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def limit_band(self) -> float:
+        """
+        ε of the pump limits' smooth minima, fraction of n² H₀
+        """
+    @limit_band.setter
+    def limit_band(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def pump_regularisation_fraction(self) -> float:
         """
         pumps' Q_ε / rated flow
@@ -997,14 +997,6 @@ class NetworkOptions:
         """
     @regularisation_velocity.setter
     def regularisation_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def runout_band(self) -> float:
-        """
-        fraction of n Q_max over which the head falls n² H₀ beyond run-out
-        """
-    @runout_band.setter
-    def runout_band(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def vapour_pressure(self) -> float:
@@ -3095,7 +3087,7 @@ def pump_conditions(network: PipeNetwork, inputs: NetworkInputs, state: typing.A
     """
 def pump_heads(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
-    Pump heads H_eff(Q, n, h_s), m (the curve less the run-out and cavitation breakdowns).
+    Pump heads H_eff, m: the head each pump gives (its curve less what its limits take).
     """
 def rectangle_rotation_coefficient(b_over_a: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
