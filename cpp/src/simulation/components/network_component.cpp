@@ -243,9 +243,9 @@ void NetworkComponent::declare_outputs(OutputCatalog& catalog) {
   catalog.vector("pump_npsh_required", "pump", pumps, "m",
                  "net positive suction head the pump requires at its flow and speed");
   catalog.vector("pump_cavitating", "pump", pumps, "bool",
-                 "pump cavitating (NPSH available below required: its head breaks down)");
+                 "pump cavitating: its flow held where NPSH available = required");
   catalog.vector("pump_runout", "pump", pumps, "bool",
-                 "run-out limit active (flow beyond the curve's valid range, speed × max_flow)");
+                 "pump at its run-out: its flow held at speed × max_flow, the curve's end");
   out_link_ = catalog.vector("link_flow", "link", net.link_count(), "m3/s",
                              "flow through the pipe-network link");
   out_sea_ = catalog.scalar("water_from_sea", "m3",
