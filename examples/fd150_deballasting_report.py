@@ -22,7 +22,7 @@ from floatdock.report.stability import GzModel
 from floatdock.results import summary_text, write_results
 
 SCENARIO = Path(__file__).resolve().parents[1] / "data" / "scenarios" / "deballasting.toml"
-DURATION = 1800.0  # s: the first half hour of the 1.5 h de-ballasting
+DURATION = 1800.0  # s: the first half hour of the 1.8 h de-ballasting
 HEELS = (0.0, 1.0, 2.0, 5.0, 8.0, 10.0, 15.0, 20.0, 30.0)  # deg
 
 
