@@ -69,8 +69,9 @@
 /// C^∞ and increasing in Q. It enters the link's row as r_l = a_l(D)·D − R_l(Q) − (κ_l +
 /// κ_leak,l)·R_b(Q): fully open, D = R_b(Q) + R_l(Q)/(κ + κ_leak), so the boundary loss adds to
 /// the valve's K(θ) instead of being scaled by it; a closed or gated link still tends to Q = 0;
-/// and a·D stays monotone in D (the one-sided factors do not multiply R_b). Orifices (C_d already holds the jet's
-/// contraction) and pumps (no bore; their nozzles are in the curve) have none.
+/// and a·D stays monotone in D (the one-sided factors do not multiply R_b). Orifices (C_d
+/// already holds the jet's contraction) and pumps (no bore; their nozzles are in the curve)
+/// have none.
 ///
 /// Pump limits (docs/physics.md §6). A running pump (n > 0) delivers along its curve only
 /// within the curve's valid range and as long as its suction allows; its row is the smooth
