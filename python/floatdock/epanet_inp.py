@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from floatdock import _core
+from floatdock.errors import EpanetInpError, InputError
 
 FLOW_UNITS = {  # to m³/s
     "LPS": 1e-3,
@@ -49,10 +50,6 @@ _IGNORED = {
 }
 _READ = {"JUNCTIONS", "RESERVOIRS", "TANKS", "PIPES", "PUMPS", "VALVES", "CURVES", "STATUS",
          "OPTIONS", "DEMANDS", "EMITTERS"}
-
-
-class EpanetInpError(_core.InputError):
-    """An ``.inp`` file floatdock cannot read; the message names file, section, line, field."""
 
 
 @dataclass
@@ -249,7 +246,7 @@ def read_epanet_inp(
     laws = {"swamee_jain": _core.FrictionLaw.swamee_jain,
             "colebrook_white": _core.FrictionLaw.colebrook_white}
     if friction_law not in laws:
-        raise ValueError(f"friction_law: {friction_law!r}; expected one of {sorted(laws)}")
+        raise InputError(f"friction_law: {friction_law!r}; expected one of {sorted(laws)}")
     net_options.friction_law = laws[friction_law]
     net_options.g = G_EPANET
     net_options.kinematic_viscosity = NU_WATER_EPANET * viscosity
@@ -267,8 +264,8 @@ def _pump_curve(
         q, h = points[0]
         return 4.0 * h / 3.0, 0.0, -h / (3.0 * q * q), q
     if len(points) == 3:
-        q = np.array([p[0] for p in points])
-        h = np.array([p[1] for p in points])
-        a2, a1, h0 = np.polyfit(q, h, 2)
-        return float(h0), float(a1), float(a2), float(q[1])
+        flows = np.array([p[0] for p in points])
+        heads = np.array([p[1] for p in points])
+        a2, a1, h0 = np.polyfit(flows, heads, 2)
+        return float(h0), float(a1), float(a2), float(flows[1])
     raise r.fail("PUMPS", line, f"a HEAD curve of {len(points)} points; expected 1 or 3")

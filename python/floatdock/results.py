@@ -37,6 +37,8 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from floatdock import _core
+
 #: The frame conventions, stored in every dataset's ``conventions`` attribute (docs/conventions.md).
 CONVENTIONS_TEXT = (
     "Body frame (dock D): origin at the aft end of the hull's length extent, on the centreline, "
@@ -189,8 +191,6 @@ def results_dataset(
         ``long_name``; the attributes of the module docstring. All output up to the end of the
         run.
     """
-    from floatdock import __version__
-
     record = sim.record()
     end = float(phases[-1].end) if phases else math.inf
     record = _until(record, end)  # a run that Python ended (a slide) stops at its last phase
@@ -208,7 +208,8 @@ def results_dataset(
             coords[dim] = (dim, _names(sim, attribute), {"long_name": f"{what} name"})
     if "station" in used:
         stations = np.asarray(sim.girder_stations, dtype=float)
-        coords["station"] = ("station", stations, {"units": "m", "long_name": "girder station, body x"})
+        station = {"units": "m", "long_name": "girder station, body x"}
+        coords["station"] = ("station", stations, station)
     phase_list = [
         {"name": str(p.name), "start": float(p.start), "end": float(p.end), "reason": str(p.reason)}
         for p in phases
@@ -222,7 +223,7 @@ def results_dataset(
         "title": f"floatdock results: {scenario.name}",
         "status": str(status),
         "message": str(message or ""),
-        "floatdock_version": str(__version__),
+        "floatdock_version": str(_core.__version__),
         "scenario": str(scenario.text),
         "scenario_name": str(scenario.name),
         "scenario_source": str(scenario.source or ""),
@@ -455,18 +456,13 @@ def _fixed(value: float, width: int = 0, digits: int = 3) -> str:
 
 def rule_limits() -> tuple[float, float, float, float]:
     """(min GM, top-deck freeboard, pontoon centreline, pontoon wing) of the class rules, m."""
-    try:
-        from floatdock import DockRuleLimits
-
-        limits = DockRuleLimits()
-        return (
-            limits.min_gm,
-            limits.min_top_deck_freeboard,
-            limits.min_pontoon_freeboard_centreline,
-            limits.min_pontoon_freeboard_wing,
-        )
-    except (ImportError, AttributeError):  # pragma: no cover - the engine always has them
-        return 1.0, 1.0, 0.3, 0.075
+    limits = _core.DockRuleLimits()
+    return (
+        limits.min_gm,
+        limits.min_top_deck_freeboard,
+        limits.min_pontoon_freeboard_centreline,
+        limits.min_pontoon_freeboard_wing,
+    )
 
 
 def phases_of(ds: xr.Dataset) -> list[dict[str, Any]]:
@@ -481,7 +477,7 @@ def phases_of(ds: xr.Dataset) -> list[dict[str, Any]]:
 def pump_totals(ds: xr.Dataset) -> list[tuple[str, float, float]]:
     """Per pump: (name, running time in s, volume pumped in m³), by the trapezoidal rule."""
     time = _values(ds, "time")
-    out = []
+    out: list[tuple[str, float, float]] = []
     if "pump" not in ds.sizes:
         return out
     shape = (time.size, ds.sizes["pump"])
@@ -737,11 +733,12 @@ def _vessel_lines(ds: xr.Dataset, gm_rule: float) -> list[str]:
 
 __all__ = [
     "CONVENTIONS_TEXT",
+    "DERIVED_VARIABLES",
     "DOF",
-    "VARIABLES",
-    "VESSEL_VARIABLES",
     "XYZ",
     "critical_period_of",
+    "long_name",
+    "output_variables",
     "phases_of",
     "pump_totals",
     "read_results",

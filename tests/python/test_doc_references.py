@@ -33,7 +33,7 @@ from __future__ import annotations
 import os
 import re
 from dataclasses import dataclass
-from functools import cache, lru_cache
+from functools import cache
 from pathlib import Path
 
 import pytest
@@ -331,7 +331,9 @@ def test_scanner_rejects_bad_references(tree: Path) -> None:
     assert _scan(tree, "docs/guide.md §3") == ["docs/guide.md has no heading §3"]
     assert _scan(tree, "docs/guide.md §9") == ["docs/guide.md has no heading §9"]  # in code
     assert _scan(tree, 'docs/guide.md, "Nowhere"') == ["docs/guide.md has no heading 'Nowhere'"]
-    assert _scan(tree, '# docs/guide.md, "No\n# where"') == ["docs/guide.md has no heading 'No where'"]
+    assert _scan(tree, '# docs/guide.md, "No\n# where"') == [
+        "docs/guide.md has no heading 'No where'"
+    ]
     assert _scan(tree, "[x](guide.md#nowhere)", "docs/other.md") == [
         "guide.md has no heading #nowhere"]
     assert _scan(tree, "the contract is `../shared/design/API.md`") == [

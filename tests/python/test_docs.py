@@ -11,8 +11,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 
 
+@pytest.mark.slow  # whole runs and a report
 def test_user_guide_python_examples_run(tmp_path: Path) -> None:
-    pytest.importorskip("matplotlib")
     text = (ROOT / "docs" / "user_guide.md").read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, re.S)
     assert len(blocks) >= 4, "docs/user_guide.md lost its Python examples"

@@ -298,14 +298,14 @@ SIDE_X = [40.0 + 5.0 * i for i in range(15)]
 
 
 @pytest.fixture(scope="module")
-def docking() -> tuple[fd.Scenario, xr.Dataset]:
+def docking(shipped_runs) -> tuple[fd.Scenario, xr.Dataset]:
     """vessel_docking_manual.toml, run to its end (about 3 s of wall time for 2.2 h simulated).
 
     The docking without ballast control (vessel_docking.toml's controller is validated in
-    tests/validation/test_ballast_control.py).
+    tests/validation/test_ballast_control.py); the session's shared run (tests/conftest.py).
     """
-    scenario = fd.load_scenario(SCENARIOS / "vessel_docking_manual.toml")
-    return scenario, _run(scenario)
+    run = shipped_runs("vessel_docking_manual")
+    return run.scenario, run.dataset(wall_time=1.25)
 
 
 def test_vessel_variables(docking: tuple[fd.Scenario, xr.Dataset]) -> None:
@@ -344,9 +344,12 @@ def test_no_vessel_variables_without_a_vessel(deballast: tuple[fd.Scenario, xr.D
 def test_the_keel_offset_output_is_the_keel_seen_from_the_dock(
     docking: tuple[fd.Scenario, xr.Dataset],
 ) -> None:
-    """vessel_keel_offset (declared in the engine) against the same offset computed here from the
-    bodies' recorded poses (floatdock.safety.vessel_lateral_offset: the rotations rebuilt from
-    heel, trim and yaw in degrees): equal to 1e-9 m, the round trip through degrees."""
+    """vessel_keel_offset, declared in the engine, against an independent computation.
+
+    The same offset computed here from the bodies' recorded poses
+    (floatdock.safety.vessel_lateral_offset: the rotations rebuilt from heel, trim and yaw in
+    degrees): equal to 1e-9 m, the round trip through degrees.
+    """
     from floatdock.safety import vessel_lateral_offset
 
     scenario, ds = docking
@@ -491,6 +494,7 @@ def test_vessel_summary(docking: tuple[fd.Scenario, xr.Dataset], tmp_path: Path)
     assert critical_period_of(back) == cp
 
 
+@pytest.mark.slow  # every figure of a docking
 def test_vessel_report(docking: tuple[fd.Scenario, xr.Dataset], tmp_path: Path) -> None:
     _, ds = docking
     path = write_report(ds, tmp_path / "out")

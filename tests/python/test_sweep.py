@@ -335,7 +335,8 @@ def test_bad_kind_and_missing_scenario(tmp_path: Path) -> None:
 @pytest.fixture(scope="module")
 def cluster():
     """A Dask LocalCluster of 2 single-threaded worker processes on the loopback interface."""
-    distributed = pytest.importorskip("distributed")
+    import distributed  # the test extra
+
     with distributed.LocalCluster(
         n_workers=2,
         threads_per_worker=1,
@@ -355,6 +356,7 @@ def _short_pump_failure_sweep(directory: Path) -> Path:
     return _sweep_file(directory, text, "pump_failure_short.toml")
 
 
+@pytest.mark.slow
 def test_pump_failure_sweep_local_and_dask_are_identical(tmp_path: Path, cluster) -> None:
     path = _short_pump_failure_sweep(tmp_path)
     local = run_sweep(path, tmp_path / "local", workers=2, progress=False, report=False)

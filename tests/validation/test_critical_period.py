@@ -54,7 +54,7 @@ from scipy.optimize import fsolve
 
 import floatdock as fd
 from floatdock import _core
-from floatdock.simulation import (
+from floatdock.assembly import (
     BLOCK_DAMPING,
     add_vessel,
     assemble_dock,
@@ -486,9 +486,11 @@ def test_first_contact_and_upthrust_in_the_docking_run(free: Free, docking: obje
     adds: the 8 winch ropes (50 kN, the deck 0.2–0.8 m above the bollards, so each pulls the
     vessel down by 0.5–2.8 kN, and less as the bow comes down: a change of moment of order
     100 kN·m, i.e. +0.3 to +1 % of P), the vessel's damping (5 % of critical) against its
-    rising with the dock (≈ 0.1 %) and the pitch oscillation left by the landing (±0.4 %,
-    damped by 5 % of critical). l is measured from the recorded positions at contact (the
-    winches let the vessel drift 0.1 m aft before it).
+    rising with the dock (≈ 0.1 %) and the pitch oscillation left by the landing (damped by
+    5 % of critical: ±0.4 % from 90 s after the contact; ±0.35 % around a mean of +1.15 % at
+    60–90 s with the pumps' entrance and exit losses, whose slower rise lands the stern 19 s
+    later, so the comparison starts at 90 s). l is measured from the recorded positions at
+    contact (the winches let the vessel drift 0.1 m aft before it).
     """
     import json
 
@@ -504,7 +506,7 @@ def test_first_contact_and_upthrust_in_the_docking_run(free: Free, docking: obje
     x_dock = np.interp(at, time, ds["dock_position"].values[:, 0])
     lever = _centre_of_flotation_x(free, free.draft, free.trim, x_vessel) - (x_dock + BLOCK_X)
     assert cp["lever"] == pytest.approx(lever, abs=1e-3)  # the summary's l
-    single = (time > cp["first_contact_time"] + 60.0) & (time <= cp["peak_upthrust_time"])
+    single = (time > cp["first_contact_time"] + 90.0) & (time <= cp["peak_upthrust_time"])
     assert single.sum() >= 10
     for k in np.flatnonzero(single):
         t_cm = math.radians(trim[k] - trim0) * free.length * 100.0
