@@ -33,8 +33,8 @@ import numpy as np
 import pytest
 
 import floatdock as fd
-from floatdock.io.scenario import Action, ControlSettings, Phase
 from floatdock.assembly import assemble_dock
+from floatdock.io.scenario import Action, ControlSettings, Phase
 
 SCENARIOS = Path(__file__).resolve().parents[2] / "data" / "scenarios"
 
