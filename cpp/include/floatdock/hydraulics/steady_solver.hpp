@@ -8,7 +8,9 @@
 ///
 /// Linear algebra: the Jacobian has the block form J = [D B; C 0] (rows: links, junctions;
 /// columns: flows, heads) with D = diag(∂r_l/∂Q_l) and C the ±1 incidence of the continuity
-/// rows. When every ∂r_l/∂Q_l < 0 (always, except a pump on a rising part of its curve), the
+/// rows. When every ∂r_l/∂Q_l < 0 (always, except a pump on a rising part of its curve) and
+/// every link row depends on its heads through h_from − h_to alone (always, except a
+/// cavitating pump, whose head also depends on its suction head), the
 /// flows are eliminated and the heads solve the Schur complement S = C D⁻¹ B, a weighted graph
 /// Laplacian of the junctions, symmetric positive definite (the "global gradient algorithm",
 /// Todini & Pilati 1988, as in EPANET: Rossman 2000, §D), by a sparse LDLᵀ whose pattern and
@@ -24,6 +26,16 @@
 /// Newton step: its error is O(|δ| |x_k − x*|), far below δ; the continuity rows, linear, stay
 /// satisfied). The second test ends a warm start from a nearby solution after one
 /// factorisation.
+///
+/// Fallbacks: a start that does not converge — or stalls, the line search cutting four steps
+/// in a row below 1/32 — is retried, each attempt with `max_iterations`: (1) from the same
+/// start with the pumps' limits off (their curves alone: pipe_network.hpp), then with the
+/// limits from that solution; (2) from EPANET's start (`initial_state`). The report counts the
+/// iterations of every attempt. (A limit law that binds — the flow held at a pump's run-out or
+/// at its cavitation limit — does not depend on the heads the way the curve does; when the
+/// supply of such a pump is cut, a tank's gate closing, Newton's linear model cannot see the
+/// pump leave its limit, and its steps are cut to nothing; the curves alone carry the solution
+/// to where the limits are resolved in a few steps.)
 
 #include <Eigen/Core>
 #include <memory>
@@ -77,7 +89,8 @@ class SteadySolver {
   SteadySolver& operator=(const SteadySolver&) = delete;
 
   /// Solves r(x) = 0 for `inputs` from the guess x (size state_size()), which is overwritten by
-  /// the last iterate. Inputs are checked (InputError); numerical failure is a status.
+  /// the last iterate (a failed or stalled start is retried by the fallbacks of the file
+  /// comment). Inputs are checked (InputError); numerical failure is a status.
   SteadyReport solve(const NetworkInputs& inputs, Eigen::Ref<Eigen::VectorXd> x,
                      const SteadyOptions& options = {});
 
