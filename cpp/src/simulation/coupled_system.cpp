@@ -105,9 +105,11 @@ bool CoupledSystem::full_residual(const Eigen::Ref<const Eigen::VectorXd>& y,
                                   Eigen::Ref<Eigen::VectorXd> r) {
   evaluate_stage(y);
   bool solved = true;
+  failed_ = nullptr;
   for (auto& component : components_) {
     if (!component->solve(context_, y, yp)) {
       solved = false;
+      failed_ = component.get();
       if (component.get() != network_) return false;  // the rows need the deflection
     }
   }
@@ -319,7 +321,13 @@ void CoupledSystem::consistent_derivative(const Eigen::Ref<const Eigen::VectorXd
                                           Eigen::Ref<Eigen::VectorXd> yp) {
   yp.setZero();
   network_->reject();
-  full_residual(y, yp, scratch_);
+  if (!full_residual(y, yp, scratch_) && failed_ != nullptr && failed_ != network_) {
+    throw InputError(std::string("initial state: the ") + failed_->name() +
+                     " component's inner solve does not converge there (the two-way girder "
+                     "iteration: a start too far from equilibrium on the blocks, or girders so "
+                     "flexible that the blocks' contact alternates between its iterates); "
+                     "expected a start it can solve");
+  }
   yp = -scratch_;
   for (auto& component : components_) component->consistent_derivative(context_, scratch_, yp);
 }

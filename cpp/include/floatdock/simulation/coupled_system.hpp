@@ -169,6 +169,7 @@ class CoupledSystem : public DaeSystem {
   RailCraneComponent* cranes_ = nullptr;
   StopConditions* stops_ = nullptr;
   OutputCatalog catalog_;
+  const Component* failed_ = nullptr;  // the last full_residual's failed inner solve
   std::unique_ptr<CoupledJacobian> jacobian_;
   std::vector<int> column_starts_, row_indices_;
   Eigen::VectorXd scratch_;  // F(t, y, 0) for the consistent derivative

@@ -1,6 +1,7 @@
 #include "floatdock/simulation/components/girder_component.hpp"
 
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <string>
 
@@ -90,7 +91,7 @@ void GirderComponent::assemble_vessel(CouplingContext& c, const Eigen::Ref<const
 // The joint tangent: the slabs' buoyancy springs on both beams and a link per block in contact
 // (its contact stiffness between its dock station and its point on the vessel); refactorised
 // when the links join other nodes or elements, or a spring or a link drifted by a quarter.
-void GirderComponent::update_pair_tangent(CouplingContext& c, bool blocks) {
+void GirderComponent::update_pair_tangent(CouplingContext& c, bool blocks, bool refresh) {
   GirderLoadState d;
   d.hull = &c.dock->hull;
   d.rho = c.rho;
@@ -129,7 +130,7 @@ void GirderComponent::update_pair_tangent(CouplingContext& c, bool blocks) {
     }
     return false;
   };
-  drifted = drifted || springs_drifted(dock_springs_, pair_->springs_a()) ||
+  drifted = drifted || refresh || springs_drifted(dock_springs_, pair_->springs_a()) ||
             springs_drifted(vessel_springs_, pair_->springs_b());
   if (drifted) pair_->set_tangent(dock_springs_, vessel_springs_, links_);
 }
@@ -138,13 +139,15 @@ void GirderComponent::update_pair_tangent(CouplingContext& c, bool blocks) {
 // bodies at y, by the modified Newton iteration on the joint tangent.
 bool GirderComponent::solve_pair(CouplingContext& c, const Eigen::Ref<const Eigen::VectorXd>& y) {
   const GirderModel& m = *model_.girder;
+  double previous = std::numeric_limits<double>::infinity();
+  bool refresh = false;
   for (int it = 1;; ++it) {
     const bool blocks = c.blocks != nullptr && c.blocks->evaluate_contact(c, y);
     // Converged when no link's force changes by more than kLinkForceTolerance (1 N; the
     // deflection tolerance alone lets 1.5e9 N/m blocks move by 150 N each).
     assemble(c, y, blocks);
     assemble_vessel(c, y, blocks);
-    update_pair_tangent(c, blocks);
+    update_pair_tangent(c, blocks, refresh);
     if (pair_->status() != structure::FactorStatus::kSuccess) return false;
     girder_.prepare();
     vessel_->prepare();
@@ -175,6 +178,10 @@ bool GirderComponent::solve_pair(CouplingContext& c, const Eigen::Ref<const Eige
     const double tolerance =
         stiffest > 0.0 ? std::min(m.tolerance, kLinkForceTolerance / stiffest) : m.tolerance;
     if (change < tolerance) return true;
+    // Not contracting (a block crossing its crushing knee, the contact set changing): the next
+    // step from a tangent at the current iterate.
+    refresh = change > 0.5 * previous;
+    previous = change;
     if (it >= m.max_iterations || !std::isfinite(change)) return false;
     c.dock_hull->evaluate_deflected(y, girder_.deflection());
     c.vessel_hull->evaluate_deflected(y, vessel_->deflection());

@@ -81,7 +81,7 @@ class GirderComponent final : public Component {
   void assemble(CouplingContext& c, const Eigen::Ref<const Eigen::VectorXd>& y, bool blocks);
   void assemble_vessel(CouplingContext& c, const Eigen::Ref<const Eigen::VectorXd>& y,
                        bool blocks);
-  void update_pair_tangent(CouplingContext& c, bool blocks);
+  void update_pair_tangent(CouplingContext& c, bool blocks, bool refresh);
   bool solve_pair(CouplingContext& c, const Eigen::Ref<const Eigen::VectorXd>& y);
   void restore_pair(const std::vector<double>& values, std::size_t dock_size);
 };
