@@ -409,6 +409,25 @@ void GirderSolver::set_displacement(const Eigen::Ref<const Eigen::VectorXd>& u) 
   set_deflection(u(Eigen::seq(0, u.size() - 2, 2)));
 }
 
+std::size_t GirderSolver::load_values_size() const {
+  return static_cast<std::size_t>(2 * loads_.distributed.size() + 2 * loads_.point_forces.size());
+}
+
+void GirderSolver::append_load_values(std::vector<double>& out) const {
+  for (const Eigen::VectorXd* v : {&loads_.distributed, &loads_.distributed_slope,
+                                   &loads_.point_positions, &loads_.point_forces}) {
+    out.insert(out.end(), v->data(), v->data() + v->size());
+  }
+}
+
+void GirderSolver::set_load_values(const double* values) {
+  for (Eigen::VectorXd* v : {&loads_.distributed, &loads_.distributed_slope,
+                             &loads_.point_positions, &loads_.point_forces}) {
+    v->operator=(Eigen::Map<const Eigen::VectorXd>(values, v->size()));
+    values += v->size();
+  }
+}
+
 void GirderSolver::locate(double px, Index& element, double& xi) const {
   const structure::BeamModel& beam = solver_.model();
   const Eigen::VectorXd& x = beam.stations();

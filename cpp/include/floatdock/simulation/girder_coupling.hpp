@@ -180,6 +180,12 @@ class GirderSolver {
   void set_block_force(Eigen::Index i, double force) {
     loads_.point_forces(slab_points_ + mass_points_ + i) = force;
   }
+  /// The assembled loads as values (what deflection_at() reads until the next assembly: part
+  /// of a saved state), appended to `out`; load_values_size() of them.
+  void append_load_values(std::vector<double>& out) const;
+  std::size_t load_values_size() const;
+  /// Restores append_load_values' values (load_values_size() of them from `values`).
+  void set_load_values(const double* values);
   /// Per block: its station (dock girder, two-way), else −1.
   const Eigen::VectorXi& block_stations() const { return block_station_; }
   /// The beam and its workspace (for a joint solve).

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "floatdock/core/errors.hpp"
+#include "floatdock/hydrostatics/floating_pose.hpp"
 
 namespace floatdock::simulation {
 
@@ -184,8 +185,18 @@ bool GirderComponent::solve_pair(CouplingContext& c, const Eigen::Ref<const Eige
     previous = change;
     if (it >= m.max_iterations || !std::isfinite(change)) return false;
     c.dock_hull->evaluate_deflected(y, girder_.deflection());
-    c.vessel_hull->evaluate_deflected(y, vessel_->deflection());
+    if (!vessel_clear_of_water(c)) c.vessel_hull->evaluate_deflected(y, vessel_->deflection());
   }
+}
+
+// Whether the vessel's keel plane stays above the water at every x whatever its deflection
+// (its slabs' buoyancy is then zero and need not be clipped again): the deepest mark reading
+// at its ends plus its largest deflection, with 0.1 m to spare.
+bool GirderComponent::vessel_clear_of_water(const CouplingContext& c) const {
+  const geometry::HullSections& s = model_.vessel->body.sections;
+  const double deepest = std::max(hydrostatics::draft_at(c.vessel->pose, s.x_min),
+                                  hydrostatics::draft_at(c.vessel->pose, s.x_min + s.length));
+  return deepest + vessel_->deflection().cwiseAbs().maxCoeff() < -0.1;
 }
 
 // The girder's loads from the evaluated dock (`blocks`: the blocks were evaluated at y).
@@ -259,6 +270,7 @@ std::vector<double> GirderComponent::save() const {
   out.insert(out.end(), u.data(), u.data() + u.size());
   out.insert(out.end(), sa.data(), sa.data() + sa.size());
   out.insert(out.end(), sb.data(), sb.data() + sb.size());
+  vessel_->append_load_values(out);  // its bending inside the elements at the next contact
   out.push_back(pair_->status() == structure::FactorStatus::kSuccess ? 1.0 : 0.0);
   out.push_back(static_cast<double>(pair_->links().size()));
   for (const structure::BeamLink& l : pair_->links()) {
@@ -294,7 +306,8 @@ void GirderComponent::restore(const std::vector<double>& values) {
 void GirderComponent::restore_pair(const std::vector<double>& values, std::size_t dock_size) {
   const auto n = static_cast<std::size_t>(base_.size());
   const auto u = static_cast<std::size_t>(vessel_base_.size());
-  const std::size_t fixed = dock_size + 2 * u + n + u / 2 + 2;
+  const std::size_t loads = vessel_->load_values_size();
+  const std::size_t fixed = dock_size + 2 * u + n + u / 2 + loads + 2;
   const std::size_t links =
       values.size() >= fixed ? static_cast<std::size_t>(values[fixed - 1]) : 0;
   if (values.size() < fixed || values.size() != fixed + 4 * links) {
@@ -321,6 +334,7 @@ void GirderComponent::restore_pair(const std::vector<double>& values, std::size_
   girder_.set_tangent_springs(all.segment(2 * N, N));
   girder_.set_deflection(all.segment(N, N));
   Eigen::Index v = 3 * N;
+  vessel_->set_load_values(values.data() + (v + 2 * U + N + U / 2));
   vessel_->set_displacement(all.segment(v, U));
   vessel_base_ = vessel_->displacement();
   if (all(static_cast<Eigen::Index>(fixed) - 2) > 0.5) {

@@ -84,6 +84,7 @@ class GirderComponent final : public Component {
   void update_pair_tangent(CouplingContext& c, bool blocks, bool refresh);
   bool solve_pair(CouplingContext& c, const Eigen::Ref<const Eigen::VectorXd>& y);
   void restore_pair(const std::vector<double>& values, std::size_t dock_size);
+  bool vessel_clear_of_water(const CouplingContext& c) const;
 };
 
 }  // namespace floatdock::simulation
