@@ -130,13 +130,36 @@ void bind_hydrodynamics(py::module_& m) {
       "Table A-1 rectangle coefficients (heave/roll high-frequency, surge/sway rigid-lid "
       "limits). See box_estimate.hpp for every assumption.");
   m.def(
+      "box_natural_frequencies",
+      [](double length, double breadth, double draft, double rho, double g) -> Eigen::Vector3d {
+        return hydrodynamics::box_natural_frequencies({length, breadth}, draft, rho, g);
+      },
+      py::kw_only(), py::arg("length"), py::arg("breadth"), py::arg("draft"),
+      py::arg("rho") = 1025.0, py::arg("g") = 9.80665,
+      "Heave, roll and pitch natural frequencies (rad/s) of the box floating freely at `draft` "
+      "(m): mass ρLBT, CoG at the waterline centre, radii of gyration 0.35 B and 0.25 L, the "
+      "estimate's added mass; 0 for a mode without restoring. See box_estimate.hpp.");
+  m.def(
+      "box_radiation_damping_estimate",
+      [](double length, double breadth, double draft, const Eigen::Vector3d& omegas, double rho,
+         double g) -> RowMatrix6 {
+        return hydrodynamics::box_radiation_damping_estimate({length, breadth}, draft, rho, g,
+                                                             omegas);
+      },
+      py::kw_only(), py::arg("length"), py::arg("breadth"), py::arg("draft"), py::arg("omegas"),
+      py::arg("rho") = 1025.0, py::arg("g") = 9.80665,
+      "ESTIMATE of the 6×6 radiation damping of a box at `draft` (m) about the body origin, body "
+      "axes, heave, roll and pitch at `omegas` (rad/s): 2-D Haskind relation with the "
+      "Froude-Krylov exciting force of the rectangle, strip theory. See box_estimate.hpp.");
+  m.def(
       "box_hydrodynamic_table",
-      [](double length, double breadth, const std::vector<double>& drafts, double rho) {
-        return hydrodynamics::box_hydrodynamic_table({length, breadth}, drafts, rho);
+      [](double length, double breadth, const std::vector<double>& drafts, double rho, double g) {
+        return hydrodynamics::box_hydrodynamic_table({length, breadth}, drafts, rho, g);
       },
       py::kw_only(), py::arg("length"), py::arg("breadth"), py::arg("drafts"),
-      py::arg("rho") = 1025.0,
-      "HydrodynamicTable of box_added_mass_estimate at each draught (m), zero linear damping.");
+      py::arg("rho") = 1025.0, py::arg("g") = 9.80665,
+      "HydrodynamicTable of box_added_mass_estimate and box_radiation_damping_estimate at "
+      "box_natural_frequencies, at each draught (m).");
 }
 
 }  // namespace floatdock::bindings

@@ -14,9 +14,12 @@ Assumptions of the assembly (documented here because the model files do not carr
   L/√12 about y and z about its centre (a uniform girder; typical barge values), the point
   masses (cranes) are points;
 - tank water enters the mass matrix as point masses at the water centroids (docs/physics.md §5);
-- added mass: the documented box ESTIMATE ``box_hydrodynamic_table`` (strip theory with
-  DNV-RP-C205 coefficients) at draughts from 0.25 m to the top deck, no radiation damping;
-  damping is the scenario's fraction of critical per DOF.
+- added mass and radiation damping: the model file's [hydrodynamics] table (FD150 and RV115
+  ship Capytaine tables at each mode's natural frequency, scripts/make_hydrodynamic_tables.py),
+  else the documented box ESTIMATE ``box_hydrodynamic_table`` (strip theory: DNV-RP-C205
+  coefficients for the added mass, the 2-D Haskind relation for the damping) at draughts from
+  0.25 m to the top deck; the scenario's fraction of critical per DOF is added on top as the
+  viscous part (docs/physics.md §2).
 """
 
 from __future__ import annotations
@@ -232,7 +235,7 @@ def assemble_dock(
     if hydrodynamics is None:
         drafts = np.linspace(0.25, z1, 40)
         hydrodynamics = _core.box_hydrodynamic_table(
-            length=length, breadth=breadth, drafts=drafts.tolist(), rho=rho
+            length=length, breadth=breadth, drafts=drafts.tolist(), rho=rho, g=g
         )
     body.hydrodynamics = hydrodynamics
     body.damping_ratio = np.asarray(damping_ratio, dtype=float)
@@ -310,8 +313,9 @@ def assemble_vessel(
 ) -> VesselAssembly:
     """The engine's ``VesselModel`` of a loaded vessel.
 
-    Mass properties, hull slabs (knuckles and every 5 m), the box added-mass estimate for
-    its length and breadth (documented, like the dock's), and the hull-bottom height map
+    Mass properties, hull slabs (knuckles and every 5 m), the vessel file's [hydrodynamics]
+    table or else the box estimate for its length and breadth (documented, like the dock's;
+    docs/physics.md §2), and the hull-bottom height map
     (0.5 m grid) for the docking blocks.
     """
     hull = vessel.hull()
@@ -322,7 +326,7 @@ def assemble_vessel(
     body = _core.FloatingBodyModel()
     body.mass = vessel_properties(vessel)
     body.sections = sections
-    body.hydrodynamics = _core.box_hydrodynamic_table(
+    body.hydrodynamics = vessel.hydrodynamics or _core.box_hydrodynamic_table(
         length=length, breadth=breadth, drafts=np.linspace(0.25, z1, 40).tolist(), rho=rho
     )
     body.damping_ratio = np.asarray(damping_ratio, dtype=float)

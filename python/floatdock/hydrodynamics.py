@@ -553,6 +553,161 @@ def write_capytaine_table(
     return table
 
 
+# ---------------------------------------------------------------------------------------------
+# Tables at each mode's natural frequency
+
+#: The modes with hydrostatic restoring, (name, index in surge … yaw).
+MODES: tuple[tuple[str, int], ...] = (("heave", 2), ("roll", 3), ("pitch", 4))
+
+
+def _about(matrix: np.ndarray, point: np.ndarray) -> np.ndarray:
+    """A 6×6 about the body origin moved to ``point`` (the inverse of matrix_about_origin)."""
+    return matrix_about_origin(matrix, -np.asarray(point, dtype=float))
+
+
+def capytaine_natural_frequency_table(
+    hull: Any,
+    drafts: Sequence[float],
+    body_matrices: Any,
+    *,
+    rho: float = 1025.0,
+    g: float = 9.80665,
+    panel_size: float | None = None,
+    tolerance: float = 2e-3,
+    max_iterations: int = 10,
+) -> tuple[HydrodynamicTable, list[dict[str, Any]]]:
+    """A(ω_n) and B(ω_n) per draught, each mode at its own natural frequency (docs/physics.md §2).
+
+    At each draught T the hull's radiation problems are solved by Capytaine (deep water,
+    direct BIE) about the waterline centre P = (x_mid, 0, T) (x_mid the middle of the hull's
+    length). For heave, roll and pitch the natural frequency solves
+    ω² (M_jj + A_jj(ω)) = C_jj about P (secant iteration on ω from ω∞ = √(C/(M + A∞)),
+    relative ``tolerance``); M and C come from ``body_matrices(T)`` (the 6×6 rigid-body mass and
+    restoring matrices about the body origin of the body floating at T). Where potential flow
+    has no such root with A_jj ≥ 0 (the resonant water over a submerged pontoon deck), or
+    C_jj ≤ 0, the mode takes the high-frequency limit A∞ (Cummins' constant) and B(ω∞).
+    Surge, sway and yaw (no restoring unmoored) take the zero-frequency limit: A(0), no damping.
+    Each DOF's row and column come from the solution at its frequency, the couplings the mean
+    of the two DOFs' (so the matrices stay symmetric); the result is moved to the origin.
+
+    Returns
+    -------
+    table, info
+        The HydrodynamicTable (about the origin) and per draught a dict: ``draft``, ``omega``
+        (heave, roll, pitch natural frequencies, rad/s), ``method`` ("root" or "infinite"
+        per mode), ``iterations`` and ``panels``.
+    """
+    cpt = _import_capytaine()
+    solver, method = _direct_solver(cpt)
+    size = default_panel_size(hull) if panel_size is None else float(panel_size)
+    vertices_body = np.asarray(hull.vertices, dtype=float)
+    x_mid = 0.5 * float(vertices_body[:, 0].min() + vertices_body[:, 0].max())
+    added, damped, infos = [], [], []
+    for draft in [float(t) for t in drafts]:
+        vertices, faces = immersed_panels(hull, draft, size)
+        mesh = _capytaine_mesh(cpt, vertices, faces, f"hull_T{draft:g}")
+        body = cpt.FloatingBody(
+            mesh=mesh,
+            dofs=cpt.rigid_body_dofs(rotation_center=(x_mid, 0.0, 0.0)),
+            name=f"hull_T{draft:g}",
+        )
+
+        def solve(omega: float, dofs: Sequence[str] = DOF_NAMES) -> tuple[np.ndarray, np.ndarray]:
+            a = np.zeros((6, 6))
+            b = np.zeros((6, 6))
+            for name in dofs:
+                j = DOF_NAMES.index(name)
+                problem = cpt.RadiationProblem(
+                    body=body,
+                    radiating_dof=name,
+                    omega=omega,
+                    rho=rho,
+                    g=g,  # noqa: B023
+                )
+                result = solver.solve(problem, keep_details=False)
+                for i, influenced in enumerate(DOF_NAMES):
+                    a[i, j] = float(result.added_masses[influenced])
+                    b[i, j] = float(result.radiation_dampings[influenced])
+            return 0.5 * (a + a.T), 0.5 * (b + b.T)
+
+        point = np.array([x_mid, 0.0, draft])
+        mass, stiffness = body_matrices(draft)
+        m_p = np.diag(_about(np.asarray(mass, dtype=float), point))
+        c_p = np.diag(_about(np.asarray(stiffness, dtype=float), point))
+        a_inf, _ = solve(math.inf)
+        a_zero, _ = solve(0.0)
+        per_dof: list[tuple[np.ndarray, np.ndarray]] = [(a_zero, np.zeros((6, 6)))] * 6
+        omegas, methods, iterations = [], [], []
+        for _name, j in MODES:
+            dof = DOF_NAMES[j]
+            if not c_p[j] > 0.0:
+                per_dof[j] = (a_inf, np.zeros((6, 6)))
+                omegas.append(0.0)
+                methods.append("no restoring")
+                iterations.append(0)
+                continue
+            omega_inf = math.sqrt(c_p[j] / (m_p[j] + a_inf[j, j]))
+
+            def residual(omega: float) -> tuple[float, float]:
+                a, _ = solve(omega, (dof,))  # noqa: B023
+                return omega**2 * (m_p[j] + a[j, j]) - c_p[j], a[j, j]  # noqa: B023
+
+            w0, w1 = omega_inf, 1.1 * omega_inf
+            f0, _ = residual(w0)
+            f1, a1 = residual(w1)
+            root = None
+            for count in range(max_iterations):
+                if f1 == f0:
+                    break
+                w2 = w1 - f1 * (w1 - w0) / (f1 - f0)
+                w2 = min(max(w2, 0.5 * w1), 2.0 * w1)
+                w0, f0 = w1, f1
+                w1 = w2
+                f1, a1 = residual(w1)
+                if abs(w1 - w0) <= tolerance * w1:
+                    root = w1
+                    iterations.append(count + 3)
+                    break
+            if root is not None and a1 >= 0.0 and m_p[j] + a1 > 0.0:
+                per_dof[j] = solve(root)
+                omegas.append(root)
+                methods.append("root")
+            else:
+                _, b_inf = solve(omega_inf)
+                per_dof[j] = (a_inf, b_inf)
+                omegas.append(omega_inf)
+                methods.append("infinite")
+                if root is None:
+                    iterations.append(max_iterations + 2)
+        a_p = np.zeros((6, 6))
+        b_p = np.zeros((6, 6))
+        for i in range(6):
+            for k in range(6):
+                a_p[i, k] = 0.5 * (per_dof[i][0][i, k] + per_dof[k][0][i, k])
+                b_p[i, k] = 0.5 * (per_dof[i][1][i, k] + per_dof[k][1][i, k])
+        a_o = matrix_about_origin(a_p, point)
+        b_o = matrix_about_origin(b_p, point)
+        added.append(0.5 * (a_o + a_o.T))
+        damped.append(0.5 * (b_o + b_o.T))
+        infos.append(
+            {
+                "draft": draft,
+                "omega": omegas,
+                "method": methods,
+                "iterations": iterations,
+                "panels": len(faces),
+            }
+        )
+    source = (
+        f"capytaine {cpt.__version__} ({method} BIE), each mode at its natural frequency, "
+        f"panel_size={size:g} m"
+    )
+    table = HydrodynamicTable(
+        [i["draft"] for i in infos], np.array(added), np.array(damped), source=source
+    )
+    return table, infos
+
+
 __all__ = [
     "DOF_LABELS",
     "DOF_NAMES",
@@ -561,6 +716,7 @@ __all__ = [
     "box_hydrodynamic_table",
     "capytaine_available",
     "capytaine_hydrodynamic_table",
+    "capytaine_natural_frequency_table",
     "capytaine_matrices",
     "default_panel_size",
     "hydrodynamics_toml",

@@ -51,7 +51,28 @@ double rectangle_rotation_coefficient(double b_over_a) {
   return interpolate(kRotationBOverA, kRotationBeta, b_over_a);
 }
 
+namespace {
+
+// ν_P = H ν_O with P = (L/2, 0, T); a matrix about P moved to the origin: Hᵀ X_P H.
+Matrix6d about_origin(const BoxDimensions& box, double draft, const Matrix6d& at_p) {
+  Matrix6d h = Matrix6d::Identity();
+  h.topRightCorner<3, 3>() = -skew(Eigen::Vector3d(0.5 * box.length, 0.0, draft));
+  Matrix6d at_origin = h.transpose() * at_p * h;
+  // Remove rounding asymmetry so the table's symmetry check sees an exactly symmetric matrix.
+  return 0.5 * (at_origin + at_origin.transpose()).eval();
+}
+
+Matrix6d added_mass_about_p(const BoxDimensions& box, double draft, double rho);
+
+}  // namespace
+
 Matrix6d box_added_mass_estimate(const BoxDimensions& box, double draft, double rho) {
+  return about_origin(box, draft, added_mass_about_p(box, draft, rho));
+}
+
+namespace {
+
+Matrix6d added_mass_about_p(const BoxDimensions& box, double draft, double rho) {
   require_positive("length (m)", box.length);
   require_positive("breadth (m)", box.breadth);
   require_positive("draft (m)", draft);
@@ -81,23 +102,93 @@ Matrix6d box_added_mass_estimate(const BoxDimensions& box, double draft, double 
   at_p(4, 4) = a33 * length * length * length / 12.0;
   at_p(5, 5) = a22 * length * length * length / 12.0;
 
-  // Shift to the body origin: ν_P = H ν_O, H = [I, −S(r_OP); 0, I]; A_O = Hᵀ A_P H.
-  Matrix6d h = Matrix6d::Identity();
-  h.topRightCorner<3, 3>() = -skew(Eigen::Vector3d(0.5 * length, 0.0, t));
-  Matrix6d at_origin = h.transpose() * at_p * h;
-  // Remove rounding asymmetry so the table's symmetry check sees an exactly symmetric matrix.
-  at_origin = 0.5 * (at_origin + at_origin.transpose()).eval();
-  return at_origin;
+  return at_p;
+}
+
+// Froude–Krylov heave force and roll moment (about the waterline centre) per unit length and
+// unit wave amplitude of a rectangle B × T in deep-water beam waves of wavenumber k.
+double heave_exciting_force(double k, double breadth, double draft, double rho, double g) {
+  const double u = 0.5 * k * breadth;
+  const double sinc = u < 1e-8 ? 1.0 : std::sin(u) / u;
+  return rho * g * breadth * std::exp(-k * draft) * std::abs(sinc);
+}
+
+double roll_exciting_moment(double k, double breadth, double draft, double rho, double g) {
+  const double u = 0.5 * k * breadth;
+  if (k * breadth < 1e-6) {
+    return rho * g * k *
+           std::abs(breadth * breadth * breadth / 12.0 - 0.5 * breadth * draft * draft);
+  }
+  const double e = std::exp(-k * draft);
+  // e^{−kT}(1 + kT) − 1 without cancellation: expm1(−kT)(1 + kT) + kT.
+  const double sides = std::expm1(-k * draft) * (1.0 + k * draft) + k * draft;
+  const double bottom = e * (std::sin(u) - u * std::cos(u));
+  return 2.0 * rho * g * std::abs(bottom + std::sin(u) * sides) / (k * k);
+}
+
+}  // namespace
+
+Eigen::Vector3d box_natural_frequencies(const BoxDimensions& box, double draft, double rho,
+                                        double g) {
+  require_positive("g (m/s²)", g);
+  const Matrix6d a = added_mass_about_p(box, draft, rho);
+  const double length = box.length, breadth = box.breadth;
+  const double volume = length * breadth * draft;
+  const double mass = rho * volume;
+  const double kb = 0.5 * draft;
+  const double c33 = rho * g * length * breadth;
+  const double c44 = rho * g * volume * (kb + breadth * breadth / (12.0 * draft) - draft);
+  const double c55 = rho * g * volume * (kb + length * length / (12.0 * draft) - draft);
+  const double m44 = mass * std::pow(0.35 * breadth, 2);
+  const double m55 = mass * std::pow(0.25 * length, 2);
+  auto omega = [](double c, double m) { return c > 0.0 ? std::sqrt(c / m) : 0.0; };
+  return {omega(c33, mass + a(2, 2)), omega(c44, m44 + a(3, 3)), omega(c55, m55 + a(4, 4))};
+}
+
+Matrix6d box_radiation_damping_estimate(const BoxDimensions& box, double draft, double rho,
+                                        double g, const Eigen::Vector3d& omegas) {
+  require_positive("length (m)", box.length);
+  require_positive("breadth (m)", box.breadth);
+  require_positive("draft (m)", draft);
+  require_positive("rho (kg/m³)", rho);
+  require_positive("g (m/s²)", g);
+  for (int i = 0; i < 3; ++i) {
+    require_finite("omegas[" + std::to_string(i) + "] (rad/s)", omegas[i]);
+    if (omegas[i] < 0.0) {
+      throw InputError("omegas[" + std::to_string(i) + "]: " + format_number(omegas[i]) +
+                       " rad/s; expected a frequency >= 0");
+    }
+  }
+  // 2-D Haskind relation, deep water: b = ω |X|² / (ρ g²) per unit length.
+  auto heave = [&](double omega) {
+    const double x = heave_exciting_force(omega * omega / g, box.breadth, draft, rho, g);
+    return omega * x * x / (rho * g * g);
+  };
+  const double omega_roll = omegas[1];
+  const double x4 = roll_exciting_moment(omega_roll * omega_roll / g, box.breadth, draft, rho, g);
+  const double length = box.length;
+  Matrix6d at_p = Matrix6d::Zero();
+  at_p(2, 2) = heave(omegas[0]) * length;
+  at_p(3, 3) = omega_roll * x4 * x4 / (rho * g * g) * length;
+  at_p(4, 4) = heave(omegas[2]) * length * length * length / 12.0;
+  return about_origin(box, draft, at_p);
 }
 
 HydrodynamicTable box_hydrodynamic_table(const BoxDimensions& box,
-                                         const std::vector<double>& drafts, double rho) {
+                                         const std::vector<double>& drafts, double rho,
+                                         double g) {
   std::vector<Matrix6d> added_mass;
+  std::vector<Matrix6d> damping;
   added_mass.reserve(drafts.size());
-  for (double draft : drafts) added_mass.push_back(box_added_mass_estimate(box, draft, rho));
-  std::vector<Matrix6d> damping(drafts.size(), Matrix6d::Zero());
+  damping.reserve(drafts.size());
+  for (double draft : drafts) {
+    added_mass.push_back(box_added_mass_estimate(box, draft, rho));
+    damping.push_back(box_radiation_damping_estimate(
+        box, draft, rho, g, box_natural_frequencies(box, draft, rho, g)));
+  }
   return HydrodynamicTable(drafts, std::move(added_mass), std::move(damping),
-                           "box added-mass estimate (DNV-RP-C205 Table A-1, strip theory)");
+                           "box estimate (added mass: DNV-RP-C205 Table A-1; damping: 2-D "
+                           "Haskind/Froude-Krylov; strip theory, at the natural frequencies)");
 }
 
 }  // namespace floatdock::hydrodynamics

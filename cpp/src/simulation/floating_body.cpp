@@ -40,7 +40,28 @@ void evaluate_floating_body(const FloatingBodyModel& model,
   s.X_WB.q_AB = q;
   hydrostatics::evaluate_hull(model.sections, s.pose, station_offsets, s.hull);
   s.draft_mid = hydrostatics::draft_at(s.pose, model.sections.x_min + 0.5 * model.sections.length);
-  model.hydrodynamics.evaluate(std::max(s.draft_mid, 0.0), s.added_mass, s.table_damping);
+  const double lowest = model.hydrodynamics.drafts().front();
+  model.hydrodynamics.evaluate(std::max(s.draft_mid, lowest), s.added_mass, s.table_damping);
+  // Through lift-off (docs/physics.md §2): below the immersion of the lowest tabulated draught
+  // A and B scale with the immersed volume, to exactly zero when the body is clear of the water.
+  // ∇ is continuous in the pose, so A and B are too.
+  s.immersion = 1.0;
+  if (s.reference_volume > 0.0) {
+    s.immersion = std::clamp(s.hull.total.volume / s.reference_volume, 0.0, 1.0);
+    if (s.immersion < 1.0) {
+      s.added_mass *= s.immersion;
+      s.table_damping *= s.immersion;
+    }
+  }
+}
+
+void prepare_floating_body(const FloatingBodyModel& model, FloatingBodyState& s) {
+  const double lowest = model.hydrodynamics.drafts().front();
+  const double x_mid = model.sections.x_min + 0.5 * model.sections.length;
+  hydrostatics::HullWorkspace upright(model.sections);
+  hydrostatics::evaluate_hull(model.sections, hydrostatics::pose_from_draft(x_mid, lowest, 0.0, 0.0),
+                              Eigen::VectorXd(), upright);
+  s.reference_volume = std::max(upright.total.volume, 0.0);
 }
 
 void floating_body_rows(const FloatingBodyModel& model, FloatingBodyState& s, double rho, double g,

@@ -19,13 +19,21 @@ from floatdock.errors import InputError
 
 
 def write_hydrodynamic_table(
-    table: HydrodynamicTable, path: str | Path, *, description: str = ""
+    table: HydrodynamicTable,
+    path: str | Path,
+    *,
+    description: str = "",
+    natural_frequencies: np.ndarray | None = None,
+    frequency_methods: np.ndarray | None = None,
 ) -> Path:
     """Write a table to a netCDF file for ``[hydrodynamics] source = "file"``.
 
     Variables ``added_mass`` and ``damping`` with dimensions (draft, influenced_dof,
     radiating_dof); coordinate ``draft`` (m); DOFs named surge … yaw; attributes ``reference =
     "origin"``, ``source`` (the table's) and ``description``. Written with xarray (netCDF-4).
+    Optionally, for a table made at each mode's natural frequency, ``natural_frequency``
+    (draft, mode: heave, roll, pitch; rad/s) and ``frequency_method`` (the same shape, text),
+    for the record only (the reader ignores them).
 
     Returns
     -------
@@ -62,6 +70,19 @@ def write_hydrodynamic_table(
             "description": description,
         },
     )
+    if natural_frequencies is not None:
+        dataset["natural_frequency"] = (
+            ("draft", "mode"),
+            np.asarray(natural_frequencies, dtype=float),
+            {"units": "rad/s", "long_name": "natural frequency of each mode at that draught"},
+        )
+        dataset = dataset.assign_coords(mode=["heave", "roll", "pitch"])
+    if frequency_methods is not None:
+        dataset["frequency_method"] = (
+            ("draft", "mode"),
+            np.asarray(frequency_methods, dtype=str),
+            {"long_name": "root: A(ω_n), B(ω_n); infinite: A∞ and B at √(C/(M + A∞))"},
+        )
     path = Path(path)
     dataset.to_netcdf(path)
     return path

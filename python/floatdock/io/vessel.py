@@ -1,15 +1,17 @@
 """The vessel model file (``kind = "vessel"``), its schema, dataclasses and loader.
 
-Tables: hull, docking condition, ropes and fenders. See docs/models.md.
+Tables: hull, docking condition, ropes and fenders, hydrodynamics (the dock file's
+[hydrodynamics] table). See docs/models.md.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from floatdock._core import Hull
+from floatdock._core import Hull, HydrodynamicTable
+from floatdock.io.dock import HYDRODYNAMICS_TABLE, hydrodynamics_from_record
 from floatdock.io.hull import HULL_TABLE, HullSpec, hull_from_record
 from floatdock.io.mooring import VESSEL_MOORING_TABLE, VesselMooring, vessel_mooring_from_record
 from floatdock.io.schema import (
@@ -56,6 +58,7 @@ VESSEL_SCHEMA = Table(
         Field("hull", HULL_TABLE),
         Field("docking_condition", CONDITION_TABLE),
         Field("mooring", VESSEL_MOORING_TABLE, required=False),
+        Field("hydrodynamics", HYDRODYNAMICS_TABLE, required=False),
     ),
     what="a vessel model",
 )
@@ -86,7 +89,8 @@ class LoadingCondition:
 class VesselModel:
     """A vessel as read from its TOML file, in SI units (names as in the file).
 
-    ``hull_spec`` is the [hull] table (``hull()`` builds the mesh).
+    ``hull_spec`` is the [hull] table (``hull()`` builds the mesh); ``hydrodynamics`` the
+    [hydrodynamics] table (about the body origin), or None for the built-in box estimate.
     """
 
     name: str
@@ -95,6 +99,7 @@ class VesselModel:
     hull_spec: HullSpec
     docking_condition: LoadingCondition
     mooring: VesselMooring | None
+    hydrodynamics: HydrodynamicTable | None = field(default=None, compare=False)
 
     def hull(self) -> Hull:
         """The floatdock.Hull of the vessel (built on each call)."""
@@ -148,7 +153,14 @@ def load_vessel(path: str | Path) -> VesselModel:
     hull = hull_from_record(root["hull"], Path(path).parent)
     condition = _condition(root["docking_condition"], hull)
     mooring = vessel_mooring_from_record(root["mooring"], hull) if root["mooring"] else None
-    return VesselModel(root["name"], root["description"], Path(path), hull, condition, mooring)
+    hydrodynamics = (
+        hydrodynamics_from_record(root["hydrodynamics"], hull, Path(path).parent)
+        if root["hydrodynamics"]
+        else None
+    )
+    return VesselModel(
+        root["name"], root["description"], Path(path), hull, condition, mooring, hydrodynamics
+    )
 
 
 def _condition(record: Record, hull: HullSpec) -> LoadingCondition:

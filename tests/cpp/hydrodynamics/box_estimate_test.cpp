@@ -88,12 +88,50 @@ TEST(BoxEstimate, TableAndValidation) {
   const BoxDimensions box{150.0, 40.0};
   const HydrodynamicTable table = box_hydrodynamic_table(box, {1.5, 2.7, 6.0, 13.0}, kRho);
   EXPECT_EQ(table.drafts().size(), 4u);
-  EXPECT_EQ(table.linear_damping(5.0).cwiseAbs().maxCoeff(), 0.0);
+  const Matrix6d damping = box_radiation_damping_estimate(
+      box, 6.0, kRho, 9.80665, box_natural_frequencies(box, 6.0, kRho, 9.80665));
+  EXPECT_LT((table.linear_damping(6.0) - damping).cwiseAbs().maxCoeff(),
+            1e-12 * damping.maxCoeff());
+  EXPECT_GT(damping(2, 2), 0.0);
   const Matrix6d direct = box_added_mass_estimate(box, 6.0, kRho);
   EXPECT_LT((table.added_mass(6.0) - direct).cwiseAbs().maxCoeff(), 1e-12 * direct.maxCoeff());
   EXPECT_THROW(box_added_mass_estimate(box, 0.0, kRho), InputError);
   EXPECT_THROW(box_added_mass_estimate(BoxDimensions{-1.0, 40.0}, 2.0, kRho), InputError);
   EXPECT_THROW(box_added_mass_estimate(box, 2.0, 0.0), InputError);
+}
+
+// The radiation-damping estimate in its long-wave limit (k → 0, closed forms of the 2-D
+// Haskind relation with the Froude–Krylov force): heave b33 = ω |ρ g B|² / (ρ g²) = ρ ω B² per
+// length; roll b44 = ω (ρ g k (B³/12 − B T²/2))² / (ρ g²). At ω = 1e-3 rad/s, kB = 4e-6, so the
+// exact expressions differ from the limits by O(kB, kT) ≈ 1e-5 relative.
+TEST(BoxEstimate, RadiationDampingLongWaveLimit) {
+  const BoxDimensions box{100.0, 30.0};
+  const double g = 9.80665, t = 3.0, omega = 1e-3, k = omega * omega / g;
+  const Matrix6d b = box_radiation_damping_estimate(box, t, kRho, g, {omega, omega, omega});
+  // About P = (L/2, 0, T): heave and roll diagonal; about the origin heave couples with pitch.
+  const double b33 = kRho * omega * 30.0 * 30.0 * 100.0;
+  EXPECT_NEAR(b(2, 2), b33, 1e-4 * b33);
+  EXPECT_NEAR(b(2, 4), -50.0 * b(2, 2), 1e-9 * std::abs(b(2, 4)));
+  const double x4 = kRho * g * k * (30.0 * 30.0 * 30.0 / 12.0 - 0.5 * 30.0 * t * t);
+  const double b44 = omega * x4 * x4 / (kRho * g * g) * 100.0;
+  EXPECT_NEAR(b(3, 3), b44, 1e-4 * b44);
+  // Pitch: heave strips at x − L/2: b33 L³/12 about P, + (L/2)² b33 L about the origin.
+  EXPECT_NEAR(b(4, 4), b33 * 100.0 * 100.0 / 12.0 + 2500.0 * b33, 1e-4 * b(4, 4));
+  EXPECT_EQ(b(0, 0), 0.0);
+  EXPECT_EQ(b(1, 1), 0.0);
+  EXPECT_THROW(box_radiation_damping_estimate(box, t, kRho, g, {-1.0, 0.0, 0.0}), InputError);
+}
+
+// Natural frequencies of the box: heave ω² = ρ g L B / (ρ L B T + A33) with the estimate's A33.
+TEST(BoxEstimate, NaturalFrequencies) {
+  const BoxDimensions box{150.0, 40.0};
+  const double g = 9.80665, t = 2.7;
+  const Eigen::Vector3d w = box_natural_frequencies(box, t, kRho, g);
+  const double a33 = box_added_mass_estimate(box, t, kRho)(2, 2);
+  const double heave = std::sqrt(kRho * g * 6000.0 / (kRho * 6000.0 * t + a33));
+  EXPECT_NEAR(w[0], heave, 1e-12 * heave);
+  EXPECT_GT(w[1], 0.0);
+  EXPECT_GT(w[2], 0.0);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
 /// @file box_estimate.hpp
-/// Built-in ESTIMATE of the added mass of a box-like dock (docs/physics.md §2, the default when a
+/// Built-in ESTIMATE of the added mass and radiation damping of a box-like dock (docs/physics.md §2, the default when a
 /// model file has no hydrodynamic table). It is a strip-theory estimate from handbook 2-D
 /// coefficients, not a radiation computation; for anything quantitative give a table (e.g.
 /// from Capytaine, python/floatdock/hydrodynamics.py).
@@ -67,10 +67,37 @@ struct BoxDimensions {
 /// for every assumption. Throws InputError naming the bad argument.
 Matrix6d box_added_mass_estimate(const BoxDimensions& box, double draft, double rho);
 
-/// A HydrodynamicTable from `box_added_mass_estimate` at each of `drafts` (m, increasing,
-/// > 0), with zero linear damping (give damping as a fraction of critical with
-/// damping_from_critical_fraction, or a measured table). Source text names the estimate.
+/// Natural frequencies (rad/s) of heave, roll and pitch of the box floating freely at `draft`
+/// (m): mass ρ L B T, centre of gravity at the waterline centre P = (L/2, 0, T), radii of
+/// gyration 0.35 B (roll) and 0.25 L (pitch) about it, the estimate's added mass about P;
+/// ω² = C/(M + A) with C33 = ρ g L B, C44 = ρ g ∇ (KB + BM_T − T), C55 = ρ g ∇ (KB + BM_L − T)
+/// (wall-sided box). A mode without restoring (C ≤ 0) gets 0. Throws as the estimate.
+Eigen::Vector3d box_natural_frequencies(const BoxDimensions& box, double draft, double rho,
+                                        double g);
+
+/// ESTIMATE of the radiation damping of the box at `draft` (m), about the body origin, body
+/// axes (N·s/m, N·s, N·m·s), each mode at its frequency `omegas` = (ω_heave, ω_roll, ω_pitch)
+/// (rad/s, ≥ 0), deep water. 2-D strip theory: per unit length the damping of a section from
+/// its exciting force in beam waves by the 2-D Haskind relation of a symmetric section in deep
+/// water, b_jj = ω |X_j|² / (ρ g²) per unit wave amplitude (Newman 1977, "Marine
+/// Hydrodynamics", §6.18; Faltinsen 1990, §3.2), with X_j the Froude–Krylov part alone
+/// (the undisturbed pressure ρ g e^{kz} e^{iky}, k = ω²/g, integrated over the rectangle's
+/// bottom and sides; diffraction neglected):
+///   |X₃| = ρ g B e^{−kT} |sin u / u|,  u = kB/2;
+///   |X₄| = 2 ρ g |e^{−kT}(sin u − u cos u)/k² + sin u (e^{−kT}(1 + kT) − 1)/k²| about the
+///   waterline centre (→ ρ g k (B³/12 − B T²/2) as k → 0: C₄₄ per length times the slope).
+/// Strip integration about P: B33 = b₃₃ L, B44 = b₄₄ L, B55 = b₃₃(ω_pitch) L³/12; surge,
+/// sway and yaw get none (no restoring when unmoored: slow drift); moved to the origin as the
+/// added mass. Compared with Capytaine in docs/physics.md §2 (an estimate: Froude–Krylov
+/// without diffraction over-predicts, and strip theory ignores the ends).
+Matrix6d box_radiation_damping_estimate(const BoxDimensions& box, double draft, double rho,
+                                        double g, const Eigen::Vector3d& omegas);
+
+/// A HydrodynamicTable from `box_added_mass_estimate` and `box_radiation_damping_estimate`
+/// at `box_natural_frequencies`, at each of `drafts` (m, increasing, > 0). Source text names
+/// the estimate.
 HydrodynamicTable box_hydrodynamic_table(const BoxDimensions& box,
-                                         const std::vector<double>& drafts, double rho);
+                                         const std::vector<double>& drafts, double rho,
+                                         double g = 9.80665);
 
 }  // namespace floatdock::hydrodynamics

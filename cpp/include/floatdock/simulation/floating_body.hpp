@@ -42,6 +42,11 @@ struct FloatingBodyState {
   Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();  ///< body → earth
   core::Pose X_WB;                         ///< pose of the body frame in W
   double draft_mid = 0.0;                  ///< mark reading at x = L/2 (m)
+  /// ∇ of the body upright at its table's lowest draught T₀ (m³): the immersion below which
+  /// A and B are scaled down (set by prepare_floating_body; 0 until then: no scaling).
+  double reference_volume = 0.0;
+  /// φ = min(1, ∇/∇₀) of the last evaluation: the factor on the table's A(T₀) and B(T₀).
+  double immersion = 1.0;
   Eigen::Matrix<double, 6, 6> added_mass = Eigen::Matrix<double, 6, 6>::Zero();     ///< A(T)
   Eigen::Matrix<double, 6, 6> table_damping = Eigen::Matrix<double, 6, 6>::Zero();  ///< B(T)
   // The matrices of the last rows (M with the point masses, M + A, the total damping).
@@ -52,8 +57,17 @@ struct FloatingBodyState {
   Eigen::Vector3d point_moment_B = Eigen::Vector3d::Zero();  ///< Σ m c (body, kg·m)
 };
 
+/// Sets `state.reference_volume`: the body's immersed volume upright at the lowest draught of
+/// its hydrodynamic table (docs/physics.md §2, "Through lift-off"). Call once, when the state
+/// is built; allocates.
+void prepare_floating_body(const FloatingBodyModel& model, FloatingBodyState& state);
+
 /// Evaluates the pose (normalising q) and the hull at it; `station_offsets` as
-/// hydrostatics::evaluate_hull (empty: rigid). Allocation-free.
+/// hydrostatics::evaluate_hull (empty: rigid). A and B: the table at the mid-length mark
+/// reading T (docs/conventions.md, "Draught"), held at the lowest tabulated draught T₀ below
+/// it and multiplied there by the immersed fraction φ = min(1, ∇/∇₀) (∇₀ =
+/// `state.reference_volume`), so that both fall continuously to exactly zero when the body
+/// leaves the water (docs/physics.md §2). Allocation-free.
 void evaluate_floating_body(const FloatingBodyModel& model,
                             const Eigen::Ref<const Eigen::VectorXd>& body_y,
                             const Eigen::Ref<const Eigen::VectorXd>& station_offsets,

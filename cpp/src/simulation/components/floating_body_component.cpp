@@ -37,6 +37,7 @@ FloatingBodyComponent::FloatingBodyComponent(const CoupledModel& model, Role rol
       role_(role),
       state_(body_.sections),
       rigid_(0) {
+  prepare_floating_body(body_, state_);
   if (role_ == Role::kDock) {
     context.dock = &state_;
     context.dock_hull = this;
@@ -162,6 +163,10 @@ void FloatingBodyComponent::declare_outputs(OutputCatalog& catalog) {
       who + "_velocity", "dof", 6, "m/s (surge, sway, heave); rad/s (roll, pitch, yaw)",
       who + " velocity in " + (dock ? "body axes" : "its body axes") + ": origin velocity " +
           origin);
+  out_added_mass_ = catalog.vector(
+      who + "_added_mass", "dof", 6, "kg (surge, sway, heave); kg m2 (roll, pitch, yaw)",
+      "diagonal of the " + who + "'s added mass A about " + its +
+          "body origin, body axes (docs/physics.md §2: zero when clear of the water)");
   if (dock) {
     out_freeboards_ =
         catalog.scalar("freeboard_pontoon_cl", "m", "freeboard of the pontoon deck at the centreline");
@@ -203,6 +208,7 @@ void FloatingBodyComponent::outputs(CouplingContext& c, const Eigen::Ref<const E
     frame[out_displacement_] = c.rho * state_.hull.total.volume;
   }
   frame.segment<6>(out_velocity_) = y.segment<6>(o + 7);
+  frame.segment<6>(out_added_mass_) = state_.added_mass.diagonal();
 }
 
 }  // namespace floatdock::simulation

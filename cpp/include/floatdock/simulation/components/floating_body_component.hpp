@@ -70,7 +70,7 @@ class FloatingBodyComponent final : public Component, public DeflectableHull {
   double capsize_heel_ = 0.2617993877991494;   // 15°
   double capsize_trim_ = 0.08726646259971647;  // 5°
   int out_position_ = 0, out_angles_ = 0, out_drafts_ = 0, out_velocity_ = 0;
-  int out_freeboards_ = 0, out_displacement_ = 0;
+  int out_freeboards_ = 0, out_displacement_ = 0, out_added_mass_ = 0;
 };
 
 }  // namespace floatdock::simulation

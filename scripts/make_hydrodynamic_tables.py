@@ -1,0 +1,183 @@
+"""Compute the shipped hydrodynamic tables of FD150 and RV115 with Capytaine (docs/physics.md §2).
+
+    python scripts/make_hydrodynamic_tables.py            # writes both tables into data/
+    python scripts/make_hydrodynamic_tables.py --convergence   # the two-resolution check only
+
+Each table holds, per draught, the added mass A(ω_n) and the radiation damping B(ω_n) with heave,
+roll and pitch each at its own natural frequency (floatdock.hydrodynamics.
+capytaine_natural_frequency_table). The mass and restoring that set ω_n at a draught T:
+
+- FD150: the dock floating freely at T, ballasted level (every tank filled to one common height,
+  ``floatdock.assembly.ballast_to_draft``; the water frozen, no free-surface correction: the free
+  decays run with full tanks); below its light draught, the lightship alone;
+- RV115: its docking condition (``vessel_properties``), whatever the draught: on the blocks the
+  vessel keeps its mass while its immersion falls.
+
+The restoring is the exact upright buoyancy stiffness at T plus the weight's rotational terms
+−S(F) S(r_G). Panels: 5 m on FD150 and 3.8 m on RV115 (1/30 of the length, about 600–1,000
+panels); ``--convergence`` compares them with 1/40 of the length at two draughts. Runs in a few
+minutes on two cores.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+
+import floatdock as fd
+from floatdock import _core
+from floatdock.assembly import (
+    assemble_dock,
+    ballast_to_draft,
+    lightship_properties,
+    vessel_properties,
+)
+from floatdock.hydrodynamics import capytaine_natural_frequency_table
+from floatdock.io.hydrodynamics import write_hydrodynamic_table
+
+REPO = Path(__file__).resolve().parents[1]
+RHO, G = 1025.0, 9.80665
+FD150 = REPO / "data" / "docks" / "fd150.toml"
+RV115 = REPO / "data" / "vessels" / "rv115.toml"
+#: Draughts (m): FD150 from below its light draught to above its deepest submergence, with both
+#: sides of the pontoon deck (4.5 m); RV115 from lift-off to above its floating draught.
+FD150_DRAFTS = [0.5, 1.0, 2.0, 2.7, 3.5, 4.4, 4.6, 5.5, 7.0, 8.4, 10.0, 11.5, 13.0, 14.5]
+RV115_DRAFTS = [0.25, 0.5, 1.0, 2.0, 3.0, 4.0, 4.8, 5.5, 6.5]
+
+
+def skew(a: np.ndarray) -> np.ndarray:
+    return np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
+
+
+def restoring(sections: _core.HullSections, draft: float, mass: float, cog: np.ndarray) -> np.ndarray:
+    """Upright buoyancy stiffness at ``draft`` plus the weight's −S(F) S(r_G), about the origin."""
+    c = np.array(fd.hydrostatics(sections, draft, rho=RHO, g=G).stiffness)
+    c[3:, 3:] += -skew(np.array([0.0, 0.0, -mass * G])) @ skew(cog)
+    return c
+
+
+def combined(parts: list[tuple[float, np.ndarray, np.ndarray]]) -> _core.RigidBodyProperties:
+    mass = sum(m for m, _, _ in parts)
+    cog = sum(m * c for m, c, _ in parts) / mass
+    inertia = sum(
+        i + m * ((c - cog) @ (c - cog) * np.eye(3) - np.outer(c - cog, c - cog))
+        for m, c, i in parts
+    )
+    return _core.RigidBodyProperties(mass=mass, p_BoBcm_B=cog, I_Bcm_B=inertia)
+
+
+def fd150_matrices():
+    dock = fd.load_dock(FD150)
+    assembly = assemble_dock(dock, rho=RHO, g=G, mooring=False)
+    lightship = lightship_properties(dock)
+    tanks = assembly.tanks.tanks
+
+    def matrices(draft: float) -> tuple[np.ndarray, np.ndarray]:
+        parts = [(lightship.mass, np.asarray(lightship.p_BoBcm_B), np.asarray(lightship.I_Bcm_B))]
+        try:
+            volumes = ballast_to_draft(assembly, draft, RHO)
+        except ValueError:  # below the light draught (or above the deepest): the lightship
+            volumes = np.zeros(len(tanks))
+        for tank, volume in zip(tanks, volumes, strict=True):
+            if volume <= 0.0:
+                continue
+            (x0, y0, z0), (x1, y1, z1) = np.asarray(tank.bounds)
+            height = (z1 - z0) * volume / tank.capacity
+            centre = np.array([0.5 * (x0 + x1), 0.5 * (y0 + y1), z0 + 0.5 * height])
+            parts.append((tank.density * volume, centre, np.zeros((3, 3))))
+        body = combined(parts)
+        mass = np.array(_core.rigid_body_mass_matrix(body))
+        return mass, restoring(assembly.sections, draft, body.mass, np.asarray(body.p_BoBcm_B))
+
+    return dock.hull(), matrices
+
+
+def rv115_matrices():
+    vessel = fd.load_vessel(RV115)
+    hull = vessel.hull()
+    (x0, _, _), (x1, _, _) = hull.bounds
+    stations = sorted(set(_core.HullSections.knuckles(hull)) | set(np.arange(x0, x1, 5.0).tolist()))
+    sections = _core.HullSections(hull, stations)
+    body = vessel_properties(vessel)
+    mass = np.array(_core.rigid_body_mass_matrix(body))
+
+    def matrices(draft: float) -> tuple[np.ndarray, np.ndarray]:
+        return mass, restoring(sections, draft, body.mass, np.asarray(body.p_BoBcm_B))
+
+    return hull, matrices
+
+
+def make(name: str, hull, matrices, drafts: list[float], panel: float, output: Path) -> None:
+    start = time.perf_counter()
+    table, infos = capytaine_natural_frequency_table(
+        hull, drafts, matrices, rho=RHO, g=G, panel_size=panel
+    )
+    elapsed = time.perf_counter() - start
+    print(f"{name}: {len(drafts)} draughts, panels {panel:g} m, {elapsed:.0f} s")
+    for info in infos:
+        t = info["draft"]
+        a, b = table.evaluate(t)
+        print(
+            f"  T {t:5.2f} m  {info['panels']:5d} panels  ω_n "
+            + ", ".join(f"{w:.3f} ({m})" for w, m in zip(info["omega"], info["method"], strict=True))
+            + f"  A33 {a[2, 2]:.3e}  B33 {b[2, 2]:.3e}"
+        )
+    omegas = np.array([info["omega"] for info in infos])
+    methods = np.array([info["method"] for info in infos], dtype=object)
+    write_hydrodynamic_table(
+        table,
+        output,
+        description=(
+            f"{name}: made by scripts/make_hydrodynamic_tables.py, rho={RHO:g} kg/m3; heave, roll, "
+            "pitch at their natural frequencies (variable natural_frequency)"
+        ),
+        natural_frequencies=omegas,
+        frequency_methods=methods,
+    )
+    print(f"  written {output.relative_to(REPO)}")
+
+
+def convergence() -> None:
+    """Heave/roll/pitch A and B at fixed frequencies, two panel sizes (1/30 and 1/40 of L)."""
+    cases = [
+        ("FD150", fd.load_dock(FD150).hull(), [2.7, 8.4], (5.0, 3.75), (0.8, 0.4, 0.7)),
+        ("RV115", fd.load_vessel(RV115).hull(), [1.0, 4.8], (3.8, 2.9), (1.0, 0.6, 1.0)),
+    ]
+    for name, hull, drafts, sizes, omegas in cases:
+        for draft in drafts:
+            values = {}
+            for size in sizes:
+                values[size] = []
+                for omega in omegas:
+                    a, b, text = fd.hydrodynamics.capytaine_matrices(
+                        hull, draft, omega=omega, rho=RHO, g=G, panel_size=size
+                    )
+                    values[size].append((a, b, text.rsplit(", ", 1)[1]))
+            for k, (mode, j) in enumerate((("heave", 2), ("roll", 3), ("pitch", 4))):
+                (ac, bc, nc), (af, bf, nf) = values[sizes[0]][k], values[sizes[1]][k]
+                print(
+                    f"{name} T {draft:g} m {mode:5} ω {omegas[k]:g}: A {ac[j, j]:.4e} ({nc}) vs "
+                    f"{af[j, j]:.4e} ({nf}) {ac[j, j] / af[j, j] - 1:+.2%}; B {bc[j, j]:.4e} vs "
+                    f"{bf[j, j]:.4e} {bc[j, j] / bf[j, j] - 1:+.2%}"
+                )
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--convergence", action="store_true", help="the mesh check only")
+    args = parser.parse_args()
+    if args.convergence:
+        convergence()
+        return
+    hull, matrices = fd150_matrices()
+    make("FD150", hull, matrices, FD150_DRAFTS, 5.0, REPO / "data" / "docks" / "fd150_hydrodynamics.nc")
+    hull, matrices = rv115_matrices()
+    make("RV115", hull, matrices, RV115_DRAFTS, 3.8, REPO / "data" / "vessels" / "rv115_hydrodynamics.nc")
+
+
+if __name__ == "__main__":
+    main()
