@@ -22,8 +22,9 @@ minutes on two cores.
 from __future__ import annotations
 
 import argparse
-import math
+import contextlib
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -49,11 +50,26 @@ FD150_DRAFTS = [0.5, 1.0, 2.0, 2.7, 3.5, 4.4, 4.6, 5.5, 7.0, 8.4, 10.0, 11.5, 13
 RV115_DRAFTS = [0.25, 0.5, 1.0, 2.0, 3.0, 4.0, 4.8, 5.5, 6.5]
 
 
+@contextlib.contextmanager
+def without_hydrodynamics(path: Path) -> Iterator[Path]:
+    """A copy of a model file without its [hydrodynamics] table (the one being made)."""
+    text = path.read_text(encoding="utf-8").split("\n[hydrodynamics]")[0]
+    copy = path.with_name(f".{path.stem}.without_hydrodynamics.toml")
+    copy.write_text(text, encoding="utf-8")
+    try:
+        yield copy
+    finally:
+        copy.unlink()
+
+
 def skew(a: np.ndarray) -> np.ndarray:
+    """The cross-product matrix S(a)."""
     return np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
 
 
-def restoring(sections: _core.HullSections, draft: float, mass: float, cog: np.ndarray) -> np.ndarray:
+def restoring(
+    sections: _core.HullSections, draft: float, mass: float, cog: np.ndarray
+) -> np.ndarray:
     """Upright buoyancy stiffness at ``draft`` plus the weight's −S(F) S(r_G), about the origin."""
     c = np.array(fd.hydrostatics(sections, draft, rho=RHO, g=G).stiffness)
     c[3:, 3:] += -skew(np.array([0.0, 0.0, -mass * G])) @ skew(cog)
@@ -61,6 +77,7 @@ def restoring(sections: _core.HullSections, draft: float, mass: float, cog: np.n
 
 
 def combined(parts: list[tuple[float, np.ndarray, np.ndarray]]) -> _core.RigidBodyProperties:
+    """One rigid body of (mass, centre, inertia about its centre) parts (Huygens–Steiner)."""
     mass = sum(m for m, _, _ in parts)
     cog = sum(m * c for m, c, _ in parts) / mass
     inertia = sum(
@@ -71,13 +88,16 @@ def combined(parts: list[tuple[float, np.ndarray, np.ndarray]]) -> _core.RigidBo
 
 
 def fd150_matrices():
-    dock = fd.load_dock(FD150)
+    """FD150's hull and its M(T), C(T): floating freely at T, ballasted level (water frozen)."""
+    with without_hydrodynamics(FD150) as path:
+        dock = fd.load_dock(path)
     assembly = assemble_dock(dock, rho=RHO, g=G, mooring=False)
     lightship = lightship_properties(dock)
     tanks = assembly.tanks.tanks
 
     def matrices(draft: float) -> tuple[np.ndarray, np.ndarray]:
-        parts = [(lightship.mass, np.asarray(lightship.p_BoBcm_B), np.asarray(lightship.I_Bcm_B))]
+        light = (lightship.mass, np.asarray(lightship.p_BoBcm_B), np.asarray(lightship.I_Bcm_B))
+        parts = [light]
         try:
             volumes = ballast_to_draft(assembly, draft, RHO)
         except ValueError:  # below the light draught (or above the deepest): the lightship
@@ -97,10 +117,13 @@ def fd150_matrices():
 
 
 def rv115_matrices():
-    vessel = fd.load_vessel(RV115)
+    """RV115's hull and its M, C(T): the docking condition at every draught."""
+    with without_hydrodynamics(RV115) as path:
+        vessel = fd.load_vessel(path)
     hull = vessel.hull()
     (x0, _, _), (x1, _, _) = hull.bounds
-    stations = sorted(set(_core.HullSections.knuckles(hull)) | set(np.arange(x0, x1, 5.0).tolist()))
+    knuckles = set(_core.HullSections.knuckles(hull))
+    stations = sorted(knuckles | set(np.arange(x0, x1, 5.0).tolist()))
     sections = _core.HullSections(hull, stations)
     body = vessel_properties(vessel)
     mass = np.array(_core.rigid_body_mass_matrix(body))
@@ -112,9 +135,10 @@ def rv115_matrices():
 
 
 def make(name: str, hull, matrices, drafts: list[float], panel: float, output: Path) -> None:
+    """Compute one table, print it, write it."""
     start = time.perf_counter()
     table, infos = capytaine_natural_frequency_table(
-        hull, drafts, matrices, rho=RHO, g=G, panel_size=panel
+        hull, drafts, matrices, rho=RHO, g=G, panel_size=panel, progress=True
     )
     elapsed = time.perf_counter() - start
     print(f"{name}: {len(drafts)} draughts, panels {panel:g} m, {elapsed:.0f} s")
@@ -123,7 +147,9 @@ def make(name: str, hull, matrices, drafts: list[float], panel: float, output: P
         a, b = table.evaluate(t)
         print(
             f"  T {t:5.2f} m  {info['panels']:5d} panels  ω_n "
-            + ", ".join(f"{w:.3f} ({m})" for w, m in zip(info["omega"], info["method"], strict=True))
+            + ", ".join(
+                f"{w:.3f} ({m})" for w, m in zip(info["omega"], info["method"], strict=True)
+            )
             + f"  A33 {a[2, 2]:.3e}  B33 {b[2, 2]:.3e}"
         )
     omegas = np.array([info["omega"] for info in infos])
@@ -144,8 +170,8 @@ def make(name: str, hull, matrices, drafts: list[float], panel: float, output: P
 def convergence() -> None:
     """Heave/roll/pitch A and B at fixed frequencies, two panel sizes (1/30 and 1/40 of L)."""
     cases = [
-        ("FD150", fd.load_dock(FD150).hull(), [2.7, 8.4], (5.0, 3.75), (0.8, 0.4, 0.7)),
-        ("RV115", fd.load_vessel(RV115).hull(), [1.0, 4.8], (3.8, 2.9), (1.0, 0.6, 1.0)),
+        ("FD150", fd150_matrices()[0], [2.7, 8.4], (5.0, 3.75), (0.785, 0.394, 0.439)),
+        ("RV115", rv115_matrices()[0], [1.0, 4.8], (3.8, 2.9), (1.0, 0.6, 1.0)),
     ]
     for name, hull, drafts, sizes, omegas in cases:
         for draft in drafts:
@@ -167,16 +193,22 @@ def convergence() -> None:
 
 
 def main() -> None:
+    """The command line (module docstring)."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--convergence", action="store_true", help="the mesh check only")
+    parser.add_argument("--only", choices=("FD150", "RV115"), help="make one of the tables")
     args = parser.parse_args()
     if args.convergence:
         convergence()
         return
-    hull, matrices = fd150_matrices()
-    make("FD150", hull, matrices, FD150_DRAFTS, 5.0, REPO / "data" / "docks" / "fd150_hydrodynamics.nc")
-    hull, matrices = rv115_matrices()
-    make("RV115", hull, matrices, RV115_DRAFTS, 3.8, REPO / "data" / "vessels" / "rv115_hydrodynamics.nc")
+    if args.only in (None, "FD150"):
+        hull, matrices = fd150_matrices()
+        output = REPO / "data" / "docks" / "fd150_hydrodynamics.nc"
+        make("FD150", hull, matrices, FD150_DRAFTS, 5.0, output)
+    if args.only in (None, "RV115"):
+        hull, matrices = rv115_matrices()
+        output = REPO / "data" / "vessels" / "rv115_hydrodynamics.nc"
+        make("RV115", hull, matrices, RV115_DRAFTS, 3.8, output)
 
 
 if __name__ == "__main__":

@@ -31,4 +31,4 @@ install(TARGETS _core LIBRARY DESTINATION floatdock)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/data/docks" "${PROJECT_SOURCE_DIR}/data/vessels"
                   "${PROJECT_SOURCE_DIR}/data/scenarios" "${PROJECT_SOURCE_DIR}/data/sweeps"
         DESTINATION floatdock/data
-        FILES_MATCHING PATTERN "*.toml" PATTERN "*.stl" PATTERN "*.csv")
+        FILES_MATCHING PATTERN "*.toml" PATTERN "*.stl" PATTERN "*.csv" PATTERN "*.nc")

@@ -2,14 +2,19 @@
 
 The engine's default is the documented box ESTIMATE :func:`box_hydrodynamic_table` (strip
 theory with DNV-RP-C205 Table A-1 rectangle coefficients: :func:`box_added_mass_estimate`,
-:func:`rectangle_translation_coefficient`, :func:`rectangle_rotation_coefficient`; the engine's,
-re-exported here with :class:`HydrodynamicTable`). A model file may give its own table instead
+:func:`rectangle_translation_coefficient`, :func:`rectangle_rotation_coefficient`; radiation
+damping by the 2-D Haskind relation, :func:`box_radiation_damping_estimate` at
+:func:`box_natural_frequencies`; the engine's, re-exported here with
+:class:`HydrodynamicTable`). A model file may give its own table instead
 (``[hydrodynamics]``, docs/models.md). This module adds:
 
 - :func:`capytaine_hydrodynamic_table`: the 6×6 added mass and radiation damping of a hull
   computed with the boundary-element code Capytaine (Ancellin & Dias, JOSS 4(36), 1341, 2019)
   at one representative frequency for a list of draughts, as a :class:`HydrodynamicTable`
   (:func:`capytaine_matrices`: one draught, unchecked);
+- :func:`capytaine_natural_frequency_table`: the same with heave, roll and pitch each at its
+  own natural frequency (how FD150's and RV115's shipped tables are made,
+  ``scripts/make_hydrodynamic_tables.py``);
 - :func:`immersed_panels`: the panel mesh it solves on (the hull's immersed part, cut into
   panels no larger than a given size);
 - :func:`write_capytaine_table`: computes a model file's table once and writes it with
@@ -46,6 +51,8 @@ from floatdock._core import (
     HydrodynamicTable,
     box_added_mass_estimate,
     box_hydrodynamic_table,
+    box_natural_frequencies,
+    box_radiation_damping_estimate,
     rectangle_rotation_coefficient,
     rectangle_translation_coefficient,
 )
@@ -556,13 +563,17 @@ def write_capytaine_table(
 # ---------------------------------------------------------------------------------------------
 # Tables at each mode's natural frequency
 
+#: Largest change of M + A over ω_n ± 5 %, relative, for a root to be used: a constant A(ω_n)
+#: stands for A(ω) over the band of a decay only where A varies slowly (not at a resonance).
+SMOOTHNESS = 0.1
+
 #: The modes with hydrostatic restoring, (name, index in surge … yaw).
 MODES: tuple[tuple[str, int], ...] = (("heave", 2), ("roll", 3), ("pitch", 4))
 
 
 def _about(matrix: np.ndarray, point: np.ndarray) -> np.ndarray:
     """A 6×6 about the body origin moved to ``point`` (the inverse of matrix_about_origin)."""
-    return matrix_about_origin(matrix, -np.asarray(point, dtype=float))
+    return matrix_about_origin(matrix, [-float(x) for x in point])
 
 
 def capytaine_natural_frequency_table(
@@ -575,6 +586,7 @@ def capytaine_natural_frequency_table(
     panel_size: float | None = None,
     tolerance: float = 2e-3,
     max_iterations: int = 10,
+    progress: bool = False,
 ) -> tuple[HydrodynamicTable, list[dict[str, Any]]]:
     """A(ω_n) and B(ω_n) per draught, each mode at its own natural frequency (docs/physics.md §2).
 
@@ -585,10 +597,13 @@ def capytaine_natural_frequency_table(
     relative ``tolerance``); M and C come from ``body_matrices(T)`` (the 6×6 rigid-body mass and
     restoring matrices about the body origin of the body floating at T). Where potential flow
     has no such root with A_jj ≥ 0 (the resonant water over a submerged pontoon deck), or
-    C_jj ≤ 0, the mode takes the high-frequency limit A∞ (Cummins' constant) and B(ω∞).
+    C_jj ≤ 0, or where M + A changes by more than :data:`SMOOTHNESS` over ω_n ± 5 % (a root
+    at a resonance), the mode takes the high-frequency limit A∞ (Cummins' constant) and B(ω∞).
     Surge, sway and yaw (no restoring unmoored) take the zero-frequency limit: A(0), no damping.
-    Each DOF's row and column come from the solution at its frequency, the couplings the mean
-    of the two DOFs' (so the matrices stay symmetric); the result is moved to the origin.
+    The added mass: each DOF's row and column from the solution at its frequency, the
+    couplings the mean of the two DOFs' (so it stays symmetric). The damping: the diagonal of
+    heave, roll and pitch about P, each at its frequency (couplings would mix two frequencies,
+    one of them zero, and could make B indefinite). Both are moved to the origin.
 
     Returns
     -------
@@ -603,7 +618,8 @@ def capytaine_natural_frequency_table(
     vertices_body = np.asarray(hull.vertices, dtype=float)
     x_mid = 0.5 * float(vertices_body[:, 0].min() + vertices_body[:, 0].max())
     added, damped, infos = [], [], []
-    for draft in [float(t) for t in drafts]:
+    drafts = [float(t) for t in drafts]
+    for draft in drafts:
         vertices, faces = immersed_panels(hull, draft, size)
         mesh = _capytaine_mesh(cpt, vertices, faces, f"hull_T{draft:g}")
         body = cpt.FloatingBody(
@@ -612,17 +628,15 @@ def capytaine_natural_frequency_table(
             name=f"hull_T{draft:g}",
         )
 
-        def solve(omega: float, dofs: Sequence[str] = DOF_NAMES) -> tuple[np.ndarray, np.ndarray]:
+        def solve(
+            omega: float, dofs: Sequence[str] = DOF_NAMES, body: Any = body
+        ) -> tuple[np.ndarray, np.ndarray]:
             a = np.zeros((6, 6))
             b = np.zeros((6, 6))
             for name in dofs:
                 j = DOF_NAMES.index(name)
                 problem = cpt.RadiationProblem(
-                    body=body,
-                    radiating_dof=name,
-                    omega=omega,
-                    rho=rho,
-                    g=g,  # noqa: B023
+                    body=body, radiating_dof=name, omega=omega, rho=rho, g=g
                 )
                 result = solver.solve(problem, keep_details=False)
                 for i, influenced in enumerate(DOF_NAMES):
@@ -648,9 +662,11 @@ def capytaine_natural_frequency_table(
                 continue
             omega_inf = math.sqrt(c_p[j] / (m_p[j] + a_inf[j, j]))
 
-            def residual(omega: float) -> tuple[float, float]:
-                a, _ = solve(omega, (dof,))  # noqa: B023
-                return omega**2 * (m_p[j] + a[j, j]) - c_p[j], a[j, j]  # noqa: B023
+            def residual(
+                omega: float, dof: str = dof, j: int = j, m: float = m_p[j], c: float = c_p[j]
+            ) -> tuple[float, float]:
+                a, _ = solve(omega, (dof,))
+                return omega**2 * (m + a[j, j]) - c, a[j, j]
 
             w0, w1 = omega_inf, 1.1 * omega_inf
             f0, _ = residual(w0)
@@ -668,7 +684,13 @@ def capytaine_natural_frequency_table(
                     root = w1
                     iterations.append(count + 3)
                     break
+            smooth = False
             if root is not None and a1 >= 0.0 and m_p[j] + a1 > 0.0:
+                # Away from resonances: M + A changes by ≤ SMOOTHNESS over ω_n ± 5 %.
+                _, low = residual(0.95 * root)
+                _, high = residual(1.05 * root)
+                smooth = abs(high - low) <= SMOOTHNESS * (m_p[j] + a1)
+            if smooth and root is not None:
                 per_dof[j] = solve(root)
                 omegas.append(root)
                 methods.append("root")
@@ -679,16 +701,20 @@ def capytaine_natural_frequency_table(
                 methods.append("infinite")
                 if root is None:
                     iterations.append(max_iterations + 2)
+                methods[-1] = "infinite" if root is None or a1 < 0.0 else "infinite (resonant)"
         a_p = np.zeros((6, 6))
-        b_p = np.zeros((6, 6))
         for i in range(6):
             for k in range(6):
                 a_p[i, k] = 0.5 * (per_dof[i][0][i, k] + per_dof[k][0][i, k])
-                b_p[i, k] = 0.5 * (per_dof[i][1][i, k] + per_dof[k][1][i, k])
-        a_o = matrix_about_origin(a_p, point)
-        b_o = matrix_about_origin(b_p, point)
+        # Damping: each restoring mode's own diagonal about P. Couplings would mix two
+        # frequencies (one of them zero for surge, sway, yaw) and could make B indefinite.
+        b_p = np.diag([per_dof[j][1][j, j] if j in (2, 3, 4) else 0.0 for j in range(6)])
+        a_o = matrix_about_origin(a_p, [x_mid, 0.0, draft])
+        b_o = matrix_about_origin(b_p, [x_mid, 0.0, draft])
         added.append(0.5 * (a_o + a_o.T))
         damped.append(0.5 * (b_o + b_o.T))
+        if progress:
+            print(f"  T {draft:g} m: ω {omegas} ({methods})", flush=True)
         infos.append(
             {
                 "draft": draft,
@@ -703,7 +729,7 @@ def capytaine_natural_frequency_table(
         f"panel_size={size:g} m"
     )
     table = HydrodynamicTable(
-        [i["draft"] for i in infos], np.array(added), np.array(damped), source=source
+        drafts, np.array(added), np.array(damped), source=source
     )
     return table, infos
 
@@ -714,10 +740,12 @@ __all__ = [
     "HydrodynamicTable",
     "box_added_mass_estimate",
     "box_hydrodynamic_table",
+    "box_natural_frequencies",
+    "box_radiation_damping_estimate",
     "capytaine_available",
     "capytaine_hydrodynamic_table",
-    "capytaine_natural_frequency_table",
     "capytaine_matrices",
+    "capytaine_natural_frequency_table",
     "default_panel_size",
     "hydrodynamics_toml",
     "immersed_panels",

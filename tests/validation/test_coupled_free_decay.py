@@ -141,7 +141,12 @@ def linear_modes(dof: str) -> dict:
     )
     zeta = np.asarray(scenario.damping_ratio)
     h = np.linalg.inv(h_inv)
-    b = h.T @ np.diag(2.0 * zeta * np.sqrt(np.diag(m_p) * c_p)) @ h
+    table_damping = np.array(assembly.model.dock.hydrodynamics.linear_damping(draft))
+    b = table_damping + h.T @ np.diag(2.0 * zeta * np.sqrt(np.diag(m_p) * c_p)) @ h
+    # The table's (radiation) damping ratio of each DOF about P: B_P,ii / (2 √(C_i (M + A)_P,ii)).
+    b_p = h_inv.T @ table_damping @ h_inv
+    with np.errstate(divide="ignore", invalid="ignore"):
+        zeta_table = np.where(c_p > 0.0, np.diag(b_p) / (2.0 * np.sqrt(c_p * np.diag(m_p))), 0.0)
     r_f = np.array([hs.cof[0], hs.cof[1], draft])
     modes = {}
     for k in range(6):
@@ -164,7 +169,7 @@ def linear_modes(dof: str) -> dict:
             "purity": measure[name] / sum(measure.values()),
         }
     assert set(modes) == {"heave", "roll", "pitch"}
-    return {"scenario": scenario, "modes": modes, "draft": draft}
+    return {"scenario": scenario, "modes": modes, "draft": draft, "zeta_table": zeta_table}
 
 
 @functools.cache
@@ -228,21 +233,31 @@ def test_free_decay_period_matches_linear_eigenperiod(dof: str) -> None:
 
 
 @pytest.mark.parametrize("dof", list(CASES))
-def test_free_decay_is_damped_at_the_scenario_ratio(dof: str) -> None:
-    """Logarithmic decrement vs 2πζ/√(1 − ζ²) with the scenario's ζ of that DOF; 10 %."""
+def test_free_decay_is_damped_at_the_table_and_scenario_ratio(dof: str) -> None:
+    """Logarithmic decrement vs 2πζ/√(1 − ζ²), ζ = the table's radiation ratio + the scenario's.
+
+    ζ = B_P,ii / (2 √(C_i (M + A)_P,ii)) from the dock's hydrodynamic table at the equilibrium
+    draught (about P = (L/2, 0, T), the point the scenario's fraction of critical refers to) plus
+    the scenario's additional (viscous) ratio of that DOF; 5 %. Only the extrema above 1e-3 of
+    the release amplitude count (heave is damped at about 30 % of critical: a few extrema).
+    """
     reference = linear_modes(dof)
     mode = reference["modes"][dof]
-    zeta = reference["scenario"].damping_ratio[CASES[dof][1]]
+    index = CASES[dof][1]
+    zeta_table = float(reference["zeta_table"][index])
+    zeta = zeta_table + reference["scenario"].damping_ratio[index]
     expected = 2.0 * math.pi * zeta / math.sqrt(1.0 - zeta**2)
     t, y = decay_signal(dof)
     peaks = extrema(y - final_mean(t, y, mode["period"]))
-    assert len(peaks) >= 20
+    peaks = peaks[np.abs(peaks) > 1e-3 * np.abs(peaks[0])]
+    assert len(peaks) >= 3
     assert np.all(peaks[:-1] * peaks[1:] < 0)  # alternating: one extremum per half period
     slope = np.polyfit(np.arange(len(peaks)), np.log(np.abs(peaks)), 1)[0]
     measured = -2.0 * slope
     print(
-        f"{dof}: decrement {measured:.4f}, 2πζ/√(1−ζ²) {expected:.4f} "
-        f"({measured / expected - 1:+.1%}); modal estimate ζ_k/ζ − 1 = "
+        f"{dof}: decrement {measured:.4f} over {len(peaks)} extrema, 2πζ/√(1−ζ²) {expected:.4f} "
+        f"(ζ = {zeta_table:.4f} table + {zeta - zeta_table:.3f} scenario; "
+        f"{measured / expected - 1:+.1%}); modal estimate ζ_k/ζ − 1 = "
         f"{mode['zeta_modal'] / zeta - 1:+.1%}"
     )
-    assert measured == pytest.approx(expected, rel=0.10)
+    assert measured == pytest.approx(expected, rel=0.05)

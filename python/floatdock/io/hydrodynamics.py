@@ -81,7 +81,7 @@ def write_hydrodynamic_table(
         dataset["frequency_method"] = (
             ("draft", "mode"),
             np.asarray(frequency_methods, dtype=str),
-            {"long_name": "root: A(ω_n), B(ω_n); infinite: A∞ and B at √(C/(M + A∞))"},
+            {"long_name": "root: A(ω_n), B(ω_n); infinite (resonant): A∞, B at √(C/(M + A∞))"},
         )
     path = Path(path)
     dataset.to_netcdf(path)

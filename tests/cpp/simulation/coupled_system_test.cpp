@@ -245,6 +245,13 @@ TEST(CoupledSystem, HeaveDecayPeriodMatchesLinearTheory) {
   CoupledModel model = small_dock();
   model.dock.mass.mass = 0.5e6;
   model.dock.damping_ratio.setConstant(0.02);
+  {  // the estimate's added mass without its radiation damping: the undamped period is tested
+    const auto& table = model.dock.hydrodynamics;
+    const std::vector<Eigen::Matrix<double, 6, 6>> zero(table.drafts().size(),
+                                                        Eigen::Matrix<double, 6, 6>::Zero());
+    model.dock.hydrodynamics = hydrodynamics::HydrodynamicTable(
+        table.drafts(), table.added_mass_table(), zero, "box added mass, no damping");
+  }
   SimulationOptions options;
   options.output_interval = 0.2;
   // Find the equilibrium draught of the loading (upright: the CoG is on the centreline and the
