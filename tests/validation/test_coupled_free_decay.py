@@ -1,8 +1,8 @@
 """Free heave, roll and pitch decay of FD150 (issue 6) against the linear natural periods.
 
 Scenarios: data/scenarios/free_decay_{heave,roll,pitch}.toml (unmoored, valves closed, every
-tank full or empty, so no free surface; released 0.3 m up, heeled 1° or trimmed 0.2°; 2 %
-critical damping in every DOF). The coupled simulation integrates the nonlinear 6-DOF DAE.
+tank full or empty, so no free surface; released 0.3 m up, heeled 1° or trimmed 0.2°; the
+dock table's radiation damping plus 2 % of critical in every DOF). The coupled simulation integrates the nonlinear 6-DOF DAE.
 
 Reference: the linear natural periods of the generalised eigenproblem C x = ω² (M + A) x about
 the body origin (Fossen 2011, §7.5; examples/fd150_natural_periods.py), built here without the
@@ -19,27 +19,28 @@ Each mode is identified by its shape evaluated at the centre of flotation (about
 origin pitch shows up as a large heave): the dominant one of the vertical translation there,
 φ B/2 and θ L/2.
 
-Measured: the period from the zero up-crossings of the decaying signal (heave: the origin's
-earth z; roll: heel; pitch: trim) about its final mean (the asymptote of a least-squares fit
-of a damped cosine); the logarithmic decrement from a regression of ln |extremum| over the
+Measured: the period from the zero up-crossings of the decaying signal (heave: the earth z of
+the midship point (75, 0, 0) of the body; roll: heel; pitch: trim) about its final mean (the
+asymptote of a least-squares fit of a damped cosine), while it is above 1 % of the release
+(heave: 3 crossings); the logarithmic decrement from a regression of ln |extremum| over the
 successive extrema (parabolic refinement of the 0.5 s samples).
 
 Tolerances:
 - period: the issue's requirement, 2 %. The expected difference is far smaller: the damped
-  period is longer by 1/√(1 − ζ²) − 1 = 2e-4 (compared against the damped period anyway), the
+  period (longer by 1/√(1 − ζ²) − 1 = 2.7 % in heave, 1e-3 in pitch) is the reference, the
   added mass varies by ±0.6 % over the ±0.3 m heave (period ±0.23 % at the start, decaying),
   GZ is linear to 1e-4 at 1° (wall-sided), and the crossings are interpolated to ≪ 0.1 %.
-- decrement δ = 2πζ/√(1 − ζ²) with ζ the scenario's ratio of that DOF: 10 %. The damping is a
-  fraction of critical of the diagonal about the waterplane centre P = (L/2, 0, T)
-  (``FloatingBodyModel.damping_ratio``), not of the coupled mode: the first-order modal estimate
-  ζ_k = x_kᵀ B x_k / (2 ω_k x_kᵀ (M + A) x_k) with that B (computed and printed here) differs
-  from ζ by 0, +0.1 and +1.9 % for heave, pitch and roll. On top of it the variable-order BDF
-  integrator damps or amplifies at the scenario's rtol 1e-6: its error control allows
-  ~rtol |z| ≈ 8e-6 m per step on the origin's z (8.4 m below water) against heave amplitudes of
-  0.3 … 0.06 m at ~20 steps per period, i.e. up to ~0.3 % of the amplitude per period, a few %
-  of δ of either sign (it vanishes as rtol → 0: at 1e-8 the decrements agree with the modal
-  estimate to ~0.3 %). Peak refinement: < 0.5 %. 10 % still fails a missing damping, a
-  factor-2 error in ζ or damping on the wrong DOF.
+- decrement δ = 2πζ/√(1 − ζ²) with ζ = the dock table's radiation damping ratio of that DOF
+  about P = (L/2, 0, T), B_P,ii / (2 √(C_i (M + A)_P,ii)) at the equilibrium draught (FD150's
+  Capytaine table, docs/physics.md §2: 0.207 heave, 0.003 roll, 0.117 pitch at 8.4 m), plus the
+  scenario's additional ratio (2 %): 5 %. The budget: the diagonal formula against the
+  first-order modal estimate ζ_k = x_kᵀ B x_k / (2 ω_k x_kᵀ (M + A) x_k) of the coupled mode
+  (computed and printed here: 0.0, +2.5 and +0.5 % for heave, roll, pitch); the table's B
+  varies with the draught over the ±0.3 m heave (linear between 7.0, 8.4 and 10 m: the damping
+  is not exactly linear); the integrator at rtol 1e-6 damps or amplifies by a few 1e-3 of the
+  amplitude per period, small against decrements of 0.15 to 1.5; peak refinement < 0.5 %.
+  5 % still fails a missing radiation damping (heave, pitch: ζ ten and six times the
+  scenario's), a factor-2 error in B, or damping on the wrong DOF.
 """
 
 from __future__ import annotations
@@ -179,7 +180,9 @@ def decay_signal(dof: str) -> tuple[np.ndarray, np.ndarray]:
     assert status == "completed", message
     record = sim.record()
     signal = {
-        "heave": record["dock_position"][:, 2],
+        # heave at midship (x = L/2 = 75 m): about the aft-end origin the pitch mode, less
+        # damped, shows up as 75 m × θ and takes over the heave signal after a few periods
+        "heave": record["dock_position"][:, 2] - 75.0 * np.sin(np.radians(record["dock_trim"])),
         "roll": record["dock_heel"],
         "pitch": record["dock_trim"],
     }[dof]
@@ -221,11 +224,16 @@ def test_free_decay_period_matches_linear_eigenperiod(dof: str) -> None:
     zeta = mode["zeta_modal"]
     expected = mode["period"] / math.sqrt(1.0 - zeta**2)
     t, y = decay_signal(dof)
-    crossings = up_crossings(t, y - final_mean(t, y, mode["period"]))
-    assert len(crossings) >= 10
+    y = y - final_mean(t, y, mode["period"])
+    # Only while the motion is above 1 % of the release: a crossing's time moves by ε/|ẏ| for
+    # an error ε of the mean, and heave, damped at 23 % of critical, loses a factor 4.3 per
+    # period (the later intervals of its record scatter by ±10 % about the damped period).
+    last = np.nonzero(np.abs(y) > 1e-2 * np.abs(y[0]))[0][-1]
+    crossings = up_crossings(t[: last + 1], y[: last + 1])
+    assert len(crossings) >= 3
     measured = (crossings[-1] - crossings[0]) / (len(crossings) - 1)
     print(
-        f"{dof}: simulated period {measured:.3f} s, linear eigen-period {mode['period']:.3f} s "
+        f"{dof}: {len(crossings)} up-crossings, simulated period {measured:.3f} s, linear eigen-period {mode['period']:.3f} s "
         f"(damped {expected:.3f} s, mode purity {mode['purity']:.3f}), error "
         f"{measured / expected - 1:+.2e}"
     )
