@@ -14,9 +14,10 @@ capytaine_natural_frequency_table). The mass and restoring that set ω_n at a dr
   vessel keeps its mass while its immersion falls.
 
 The restoring is the exact upright buoyancy stiffness at T plus the weight's rotational terms
-−S(F) S(r_G). Panels: 5 m on FD150 and 3.8 m on RV115 (1/30 of the length, about 600–1,000
-panels); ``--convergence`` compares them with 1/40 of the length at two draughts. Runs in a few
-minutes on two cores.
+−S(F) S(r_G). Panels: 5 m on FD150 (1/30 of its length, 544–954 panels); RV115 on a coarser
+hull from its offsets table (``rv115_panel_hull``) with 6 m panels (about 300–1,900).
+``--convergence`` compares them with finer panels (FD150: 3.75 m; RV115: its STL,
+3.8 m) at two draughts. About 10 minutes on two (loaded) cores.
 """
 
 from __future__ import annotations
@@ -116,8 +117,31 @@ def fd150_matrices():
     return dock.hull(), matrices
 
 
+#: RV115's panel hull: every third station of its offsets table (3.75 m apart) and 19 of its
+#: 26 waterlines (its STL, from every station and waterline, gives 3,800 immersed triangles at
+#: 6.5 m, 20 minutes of Capytaine on two loaded cores; this one about 1,900 panels).
+RV115_STATION_STEP = 3
+RV115_WATERLINES = (0, 1, 2, 3, 5, 7, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 20, 22, 25)
+
+
+def rv115_panel_hull() -> fd.Hull:
+    """The coarser hull RV115's radiation problems are solved on (its volume: 0.3–0.4 % less)."""
+    table = np.genfromtxt(RV115.parent / "rv115_offsets.csv", delimiter=",")
+    waterlines, stations, half_breadths = table[0, 1:], table[1:, 0], table[1:, 1:]
+    rows = list(range(0, len(stations), RV115_STATION_STEP))
+    if rows[-1] != len(stations) - 1:
+        rows.append(len(stations) - 1)
+    columns = list(RV115_WATERLINES)
+    return fd.Hull.from_offsets(
+        stations[rows].tolist(),
+        waterlines[columns].tolist(),
+        half_breadths[np.ix_(rows, columns)],
+        source="rv115_offsets.csv (every third station, 19 waterlines)",
+    )
+
+
 def rv115_matrices():
-    """RV115's hull and its M, C(T): the docking condition at every draught."""
+    """RV115's panel hull and its M, C(T): the docking condition at every draught."""
     with without_hydrodynamics(RV115) as path:
         vessel = fd.load_vessel(path)
     hull = vessel.hull()
@@ -131,7 +155,7 @@ def rv115_matrices():
     def matrices(draft: float) -> tuple[np.ndarray, np.ndarray]:
         return mass, restoring(sections, draft, body.mass, np.asarray(body.p_BoBcm_B))
 
-    return hull, matrices
+    return rv115_panel_hull(), matrices
 
 
 def make(name: str, hull, matrices, drafts: list[float], panel: float, output: Path) -> None:
@@ -168,27 +192,32 @@ def make(name: str, hull, matrices, drafts: list[float], panel: float, output: P
 
 
 def convergence() -> None:
-    """Heave/roll/pitch A and B at fixed frequencies, two panel sizes (1/30 and 1/40 of L)."""
+    """Heave/roll/pitch A and B at the tables' natural frequencies, table vs finer panels."""
+    fd150 = fd150_matrices()[0]
+    with without_hydrodynamics(RV115) as path:
+        rv115_stl = fd.load_vessel(path).hull()
     cases = [
-        ("FD150", fd150_matrices()[0], [2.7, 8.4], (5.0, 3.75), (0.785, 0.394, 0.439)),
-        ("RV115", rv115_matrices()[0], [1.0, 4.8], (3.8, 2.9), (1.0, 0.6, 1.0)),
+        ("FD150", (fd150, 5.0), (fd150, 3.75), [2.7, 8.4], (0.785, 0.394, 0.300)),
+        ("RV115", (rv115_panel_hull(), 6.0), (rv115_stl, 3.8), [1.0, 4.8], (0.869, 0.551, 0.686)),
     ]
-    for name, hull, drafts, sizes, omegas in cases:
+    for name, coarse, fine, drafts, omegas in cases:
         for draft in drafts:
-            values = {}
-            for size in sizes:
-                values[size] = []
+            values = []
+            for hull, size in (coarse, fine):
+                row = []
                 for omega in omegas:
                     a, b, text = fd.hydrodynamics.capytaine_matrices(
                         hull, draft, omega=omega, rho=RHO, g=G, panel_size=size
                     )
-                    values[size].append((a, b, text.rsplit(", ", 1)[1]))
+                    row.append((a, b, text.rsplit(", ", 1)[1]))
+                values.append(row)
             for k, (mode, j) in enumerate((("heave", 2), ("roll", 3), ("pitch", 4))):
-                (ac, bc, nc), (af, bf, nf) = values[sizes[0]][k], values[sizes[1]][k]
+                (ac, bc, nc), (af, bf, nf) = values[0][k], values[1][k]
                 print(
                     f"{name} T {draft:g} m {mode:5} ω {omegas[k]:g}: A {ac[j, j]:.4e} ({nc}) vs "
                     f"{af[j, j]:.4e} ({nf}) {ac[j, j] / af[j, j] - 1:+.2%}; B {bc[j, j]:.4e} vs "
-                    f"{bf[j, j]:.4e} {bc[j, j] / bf[j, j] - 1:+.2%}"
+                    f"{bf[j, j]:.4e} {bc[j, j] / bf[j, j] - 1:+.2%}",
+                    flush=True,
                 )
 
 
@@ -208,7 +237,7 @@ def main() -> None:
     if args.only in (None, "RV115"):
         hull, matrices = rv115_matrices()
         output = REPO / "data" / "vessels" / "rv115_hydrodynamics.nc"
-        make("RV115", hull, matrices, RV115_DRAFTS, 3.8, output)
+        make("RV115", hull, matrices, RV115_DRAFTS, 6.0, output)
 
 
 if __name__ == "__main__":

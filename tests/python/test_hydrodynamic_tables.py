@@ -24,7 +24,8 @@ from floatdock.io import ModelError, load_dock
 from floatdock.io.dock import DOCK_SCHEMA, HYDRODYNAMICS_TABLE
 
 REPO = Path(__file__).resolve().parents[2]
-DOCK_TEXT = (REPO / "data" / "docks" / "fd150.toml").read_text()
+# FD150 without its own [hydrodynamics] table (each test appends one).
+DOCK_TEXT = (REPO / "data" / "docks" / "fd150.toml").read_text().split("\n[hydrodynamics]")[0]
 DEPTH = 16.0  # FD150's wall top
 
 DIAGONAL = [2.0e6, 8.0e6, 1.5e8, 9.0e9, 1.2e12, 3.0e11]

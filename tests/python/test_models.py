@@ -424,6 +424,7 @@ def test_vessel_paths_are_relative_to_the_toml_file(tmp_path: Path, vessel: Vess
     folder.mkdir()
     shutil.copy(VESSEL_FILE, folder / "rv115.toml")
     shutil.copy(VESSEL_MESH, folder / "rv115.stl")
+    shutil.copy(VESSEL_FILE.with_name("rv115_hydrodynamics.nc"), folder)
     copy = load_vessel(folder / "rv115.toml")
     assert copy.hull_spec.file == (folder / "rv115.stl").resolve()
     assert copy.hull_spec.bounds == vessel.hull_spec.bounds

@@ -653,6 +653,7 @@ def test_the_dock_path_is_relative_to_the_scenario_file(tmp_path: Path) -> None:
     (tmp_path / "docks").mkdir()
     (tmp_path / "scenarios").mkdir()
     shutil.copy(DOCK_FILE, tmp_path / "docks" / "fd150.toml")
+    shutil.copy(DOCK_FILE.with_name("fd150_hydrodynamics.nc"), tmp_path / "docks")
     text = MINI.replace(DOCK_FILE.as_posix(), "../docks/fd150.toml")
     scenario = load_scenario(_write(tmp_path / "scenarios", text))
     assert scenario.dock.source.resolve() == (tmp_path / "docks" / "fd150.toml").resolve()

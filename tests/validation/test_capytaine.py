@@ -248,7 +248,7 @@ def test_box_estimate_versus_capytaine() -> None:
 
 def test_write_capytaine_table_for_a_model_file(tmp_path: Path) -> None:
     """The written file, referenced from a dock file, loads back as the computed table."""
-    dock_text = (REPO / "data" / "docks" / "fd150.toml").read_text()
+    dock_text = (REPO / "data" / "docks" / "fd150.toml").read_text().split("\n[hydrodynamics]")[0]
     (tmp_path / "fd150.toml").write_text(dock_text)
     options = {"drafts": [2.7, 4.0], "omega": math.inf, "panel_size": 10.0}
     table = hydrodynamics.write_capytaine_table(

@@ -178,6 +178,8 @@ def test_two_way_tends_to_one_way_for_a_stiff_girder(tmp_path: Path) -> None:
     assert stiff != source
     (tmp_path / "docks").mkdir()
     (tmp_path / "docks" / "fd150.toml").write_text(stiff, encoding="utf-8")
+    table = ROOT / "data" / "docks" / "fd150_hydrodynamics.nc"
+    (tmp_path / "docks" / table.name).write_bytes(table.read_bytes())
     text = (SCENARIOS / "vessel_undocking.toml").read_text(encoding="utf-8")
     scenario_path = tmp_path / "scenarios" / "stiff.toml"
     scenario_path.parent.mkdir()

@@ -28,7 +28,7 @@ import pytest
 
 import floatdock as fd
 from floatdock import _core
-from floatdock.hydrodynamics import capytaine_matrices
+from floatdock.hydrodynamics import capytaine_matrices, matrix_about_origin
 from floatdock.io.hydrodynamics import write_hydrodynamic_table
 
 REPO = Path(__file__).resolve().parents[2]
@@ -59,6 +59,32 @@ def test_box_damping_estimate_against_capytaine() -> None:
             ratio = estimate[j, j] / b[j, j]
             print(f"long box ω {omega}: {name} B estimate / Capytaine {ratio:.3f}")
             assert 0.5 < ratio < 2.0
+
+
+def test_box_damping_estimate_on_fd150_is_printed() -> None:
+    """FD150's table against the estimate at the same frequencies (information, not asserted).
+
+    Printed: the estimate / Capytaine ratio of B33, B44, B55 about the waterline centre at the
+    table's natural frequencies, at 1.0, 2.7 and 4.4 m (deck dry) and 8.4 m (deck submerged:
+    the estimate's box has no water over a deck). Recorded in docs/validation.md.
+    """
+    import xarray as xr
+
+    path = REPO / "data" / "docks" / "fd150_hydrodynamics.nc"
+    table = fd.load_dock(REPO / "data" / "docks" / "fd150.toml").hydrodynamics
+    assert table is not None
+    with xr.open_dataset(path) as ds:
+        frequencies = {t: ds.natural_frequency.sel(draft=t).values for t in (1.0, 2.7, 4.4, 8.4)}
+    for draft, omegas in frequencies.items():
+        point = [-75.0, 0.0, -draft]
+        cpt = np.diag(matrix_about_origin(np.array(table.linear_damping(draft)), point))
+        estimate = _core.box_radiation_damping_estimate(
+            length=150.0, breadth=40.0, draft=draft, omegas=list(omegas), rho=RHO, g=G
+        )
+        est = np.diag(matrix_about_origin(np.array(estimate), point))
+        ratios = ", ".join(f"{est[j] / cpt[j]:.2f}" for j in (2, 3, 4))
+        print(f"FD150 T {draft:g} m, ω {np.round(omegas, 3)}: estimate / Capytaine {ratios}")
+        assert np.all(est[2:5] > 0.0)
 
 
 def _vessel_file(tmp_path: Path, damping_sign: float = 1.0, draft: float = 2.0) -> Path:
