@@ -192,7 +192,11 @@ def make(name: str, hull, matrices, drafts: list[float], panel: float, output: P
 
 
 def convergence() -> None:
-    """Heave/roll/pitch A and B at the tables' natural frequencies, table vs finer panels."""
+    """Heave, roll, pitch A and B about the origin at fixed frequencies: table vs finer panels.
+
+    The frequencies are natural frequencies of the tables (FD150: heave at 2.7 m, roll and
+    pitch at 8.4 m; RV115: heave, roll at 4.8 m and pitch at 1 m), used at both draughts.
+    """
     fd150 = fd150_matrices()[0]
     with without_hydrodynamics(RV115) as path:
         rv115_stl = fd.load_vessel(path).hull()

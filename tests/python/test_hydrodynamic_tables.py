@@ -88,7 +88,8 @@ def test_diagonal_shorthand_and_units_of_draft(tmp_path: Path) -> None:
 
 
 def test_no_table_or_estimate_is_none(tmp_path: Path) -> None:
-    assert load_dock(REPO / "data" / "docks" / "fd150.toml").hydrodynamics is None
+    shipped = load_dock(REPO / "data" / "docks" / "fd150.toml").hydrodynamics
+    assert shipped is not None and "capytaine" in shipped.source  # FD150 ships a table
     dock = load_dock(write(tmp_path, '\n[hydrodynamics]\nsource = "estimate"\n'))
     assert dock.hydrodynamics is None
     assert dock.summary()["hydrodynamics"].startswith("box estimate")

@@ -435,6 +435,7 @@ def test_vessel_from_offsets(tmp_path: Path, vessel: VesselModel) -> None:
     text = text.replace('file = "rv115.stl"', f'file = "{VESSEL_OFFSETS.as_posix()}"')
     path = tmp_path / "rv115_offsets.toml"
     path.write_text(text)
+    shutil.copy(VESSEL_FILE.with_name("rv115_hydrodynamics.nc"), tmp_path)
     offsets = load_vessel(path)  # an absolute path stays absolute
     assert offsets.hull_spec.type == "offsets"
     np.testing.assert_allclose(offsets.hull_spec.bounds, vessel.hull_spec.bounds, atol=1e-5)

@@ -35,6 +35,8 @@ def _dock_with(tmp_path: Path, crane_text: str) -> Path:
     end = text.index("[[lightship.point_mass]]", start)
     path = tmp_path / "dock.toml"
     path.write_text(text[:start] + crane_text + "\n\n" + text[end:])
+    table = DOCK.with_name("fd150_hydrodynamics.nc")
+    (tmp_path / table.name).write_bytes(table.read_bytes())
     return path
 
 

@@ -632,7 +632,7 @@ def test_every_vessel_setting_converts(tmp_path: Path) -> None:
 def test_the_vessel_path_is_relative_to_the_scenario_file(tmp_path: Path) -> None:
     vessels = tmp_path / "vessels"
     vessels.mkdir()
-    for name in ("rv115.toml", "rv115.stl"):
+    for name in ("rv115.toml", "rv115.stl", "rv115_hydrodynamics.nc"):
         shutil.copy(VESSEL_FILE.parent / name, vessels / name)
     (tmp_path / "scenarios").mkdir()
     text = _with_vessel('[vessel]\nfile = "../vessels/rv115.toml"\n\n')

@@ -42,7 +42,10 @@ def test_commands_by_name_and_actuator_travel(decay_scenario: fd.Scenario) -> No
 
     45° after 15 s (the disc
     angle lags the actuator by the 0.5° seal, so ± 0.6°); within its last 1° it slows
-    exponentially with τ = 1°/(3°/s) = 1/3 s, so after 31 s it is within 1° e^(−4) = 0.02°.
+    exponentially with τ = 1°/(3°/s) = 1/3 s, so after 31 s it is 1° e^(−4) = 0.018° short of
+    90°, to the integrator's global error on the angle (absolute tolerance 1e-5 rad = 6e-4°; the
+    error depends on the steps the rest of the system takes: +0.001° and −0.002° observed with
+    two damping models of the dock), so ± 0.005°.
     """
     sim, _, _ = fd.build_simulation(decay_scenario)
     sim.set_valve_command("P4C.valve", 90.0)
@@ -51,7 +54,8 @@ def test_commands_by_name_and_actuator_travel(decay_scenario: fd.Scenario) -> No
     opening = sim.current_outputs()["valve_opening"][index]
     assert opening == pytest.approx(45.0, abs=0.6)
     sim.advance(16.0)
-    assert sim.current_outputs()["valve_opening"][index] == pytest.approx(90.0, abs=0.02)
+    tail = 90.0 - math.exp(-4.0)
+    assert sim.current_outputs()["valve_opening"][index] == pytest.approx(tail, abs=0.005)
     assert sim.time == pytest.approx(31.0)
 
 

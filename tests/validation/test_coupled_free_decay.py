@@ -2,7 +2,8 @@
 
 Scenarios: data/scenarios/free_decay_{heave,roll,pitch}.toml (unmoored, valves closed, every
 tank full or empty, so no free surface; released 0.3 m up, heeled 1° or trimmed 0.2°; the
-dock table's radiation damping plus 2 % of critical in every DOF). The coupled simulation integrates the nonlinear 6-DOF DAE.
+dock table's radiation damping plus 2 % of critical in every DOF). The coupled simulation
+integrates the nonlinear 6-DOF DAE.
 
 Reference: the linear natural periods of the generalised eigenproblem C x = ω² (M + A) x about
 the body origin (Fossen 2011, §7.5; examples/fd150_natural_periods.py), built here without the
@@ -233,7 +234,8 @@ def test_free_decay_period_matches_linear_eigenperiod(dof: str) -> None:
     assert len(crossings) >= 3
     measured = (crossings[-1] - crossings[0]) / (len(crossings) - 1)
     print(
-        f"{dof}: {len(crossings)} up-crossings, simulated period {measured:.3f} s, linear eigen-period {mode['period']:.3f} s "
+        f"{dof}: {len(crossings)} up-crossings, simulated period {measured:.3f} s, "
+        f"linear eigen-period {mode['period']:.3f} s "
         f"(damped {expected:.3f} s, mode purity {mode['purity']:.3f}), error "
         f"{measured / expected - 1:+.2e}"
     )

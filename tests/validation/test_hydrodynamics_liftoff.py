@@ -120,8 +120,8 @@ def test_bad_vessel_table_is_refused(tmp_path: Path) -> None:
 
 
 @pytest.mark.slow
-def test_vessel_lifted_clear_has_no_added_mass(vessel_docking_run) -> None:
-    ds = vessel_docking_run.dataset()
+def test_vessel_lifted_clear_has_no_added_mass(shipped_runs) -> None:
+    ds = shipped_runs("vessel_docking").dataset()
     vessel = fd.load_vessel(REPO / "data" / "vessels" / "rv115.toml")
     mass = vessel.docking_condition.mass
     inertia = np.diag(np.array(_core.rigid_body_mass_matrix(fd.assembly.vessel_properties(vessel))))

@@ -43,7 +43,7 @@ else:  # pragma: no cover - Python 3.10
 FILE_KEYS = {
     "scenario": (("dock",), ("vessel", "file")),
     "dock": (("hull", "file"), ("hydrodynamics", "file")),
-    "vessel": (("hull", "file"),),
+    "vessel": (("hull", "file"), ("hydrodynamics", "file")),
 }
 
 #: The file names of a case's files in its directory.
