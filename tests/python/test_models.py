@@ -424,6 +424,7 @@ def test_vessel_paths_are_relative_to_the_toml_file(tmp_path: Path, vessel: Vess
     folder.mkdir()
     shutil.copy(VESSEL_FILE, folder / "rv115.toml")
     shutil.copy(VESSEL_MESH, folder / "rv115.stl")
+    shutil.copy(VESSEL_FILE.with_name("rv115_hydrodynamics.nc"), folder)
     copy = load_vessel(folder / "rv115.toml")
     assert copy.hull_spec.file == (folder / "rv115.stl").resolve()
     assert copy.hull_spec.bounds == vessel.hull_spec.bounds
@@ -434,6 +435,7 @@ def test_vessel_from_offsets(tmp_path: Path, vessel: VesselModel) -> None:
     text = text.replace('file = "rv115.stl"', f'file = "{VESSEL_OFFSETS.as_posix()}"')
     path = tmp_path / "rv115_offsets.toml"
     path.write_text(text)
+    shutil.copy(VESSEL_FILE.with_name("rv115_hydrodynamics.nc"), tmp_path)
     offsets = load_vessel(path)  # an absolute path stays absolute
     assert offsets.hull_spec.type == "offsets"
     np.testing.assert_allclose(offsets.hull_spec.bounds, vessel.hull_spec.bounds, atol=1e-5)
