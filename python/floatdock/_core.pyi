@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['BeamModel', 'BeamResult', 'BeamSolver', 'BlockLaw', 'BodyMotion', 'BoundaryBinding', 'BoundaryKind', 'CatenarySolution', 'Controller', 'ControllerCommands', 'ControllerSensors', 'CoupledModel', 'CriterionResult', 'DockDecks', 'DockRuleLimits', 'DockVesselLinks', 'DockingBlocks', 'Environment', 'EquilibriumResult', 'FloatingBodyModel', 'FrictionLaw', 'GirderCoupling', 'GirderModel', 'HeightMap', 'Hull', 'HullSections', 'HydrodynamicTable', 'HydrostaticProperties', 'InputError', 'LinkKind', 'LinkSpec', 'MeshError', 'ModifiedPController', 'MooringLineSet', 'MooringLoad', 'NetworkInputs', 'NetworkOptions', 'NetworkSpec', 'NodeKind', 'NodeSpec', 'NormalForce', 'OutputValues', 'PIController', 'PipeNetwork', 'Plate', 'RailCrane', 'RigidBodyProperties', 'SavedState', 'ScheduleController', 'ScheduleStep', 'SectionProperties', 'Simulation', 'SlideOffCheck', 'SpringForce', 'SteadyOptions', 'SteadyReport', 'SteadySolution', 'SteadySolver', 'SteadyStatus', 'Tank', 'TankSet', 'TankState', 'TrajectoryController', 'VesselModel', 'boundary_inflows', 'box_added_mass_estimate', 'box_hydrodynamic_table', 'box_natural_frequencies', 'box_radiation_damping_estimate', 'build_pipe_network', 'catenary', 'check_dock_criteria', 'coriolis_centripetal_force', 'coriolis_centripetal_matrix', 'cross_curves', 'damping_from_critical_fraction', 'darcy_friction_factor', 'dock_freeboards', 'equilibrium', 'gravity_wrench_vector', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hunt_crossley_damping_from_restitution', 'hydrostatics', 'immersion_errors', 'initial_state', 'limit_commands', 'network_boundary_jacobian', 'network_jacobian', 'network_residual', 'newton_euler_residual', 'node_heads', 'normal_force', 'pump_heads', 'rectangle_rotation_coefficient', 'rectangle_translation_coefficient', 'regularised_coulomb_friction', 'restitution_from_hunt_crossley_damping', 'rigid_body_mass_matrix', 'rotation_from_heel_trim_yaw', 'section_properties_from_plates', 'solve_steady', 'sounding_table', 'spring_force', 'tank_states']
+__all__: list[str] = ['BeamModel', 'BeamResult', 'BeamSolver', 'BlockLaw', 'BodyMotion', 'BoundaryBinding', 'BoundaryKind', 'CatenarySolution', 'Controller', 'ControllerCommands', 'ControllerSensors', 'CoupledModel', 'CriterionResult', 'DockDecks', 'DockRuleLimits', 'DockVesselLinks', 'DockingBlocks', 'Environment', 'EquilibriumResult', 'FloatingBodyModel', 'FrictionLaw', 'GirderCoupling', 'GirderModel', 'HeightMap', 'Hull', 'HullSections', 'HydrodynamicTable', 'HydrostaticProperties', 'InputError', 'LinkKind', 'LinkSpec', 'MeshError', 'ModifiedPController', 'MooringLineSet', 'MooringLoad', 'NetworkInputs', 'NetworkOptions', 'NetworkSpec', 'NodeKind', 'NodeSpec', 'NormalForce', 'OutputValues', 'PIController', 'PipeNetwork', 'Plate', 'RailCrane', 'RigidBodyProperties', 'SavedState', 'ScheduleController', 'ScheduleStep', 'SectionProperties', 'Simulation', 'SlideOffCheck', 'SpringForce', 'SteadyOptions', 'SteadyReport', 'SteadySolution', 'SteadySolver', 'SteadyStatus', 'Tank', 'TankSet', 'TankState', 'TrajectoryController', 'VesselModel', 'boundary_inflows', 'box_added_mass_estimate', 'box_hydrodynamic_table', 'box_natural_frequencies', 'box_radiation_damping_estimate', 'build_pipe_network', 'catenary', 'check_dock_criteria', 'coriolis_centripetal_force', 'coriolis_centripetal_matrix', 'cross_curves', 'damping_from_critical_fraction', 'darcy_friction_factor', 'default_npsh_required', 'dock_freeboards', 'equilibrium', 'gravity_wrench_vector', 'heel_trim_yaw_from_rotation', 'hull_bottom_height_map', 'hunt_crossley_damping_from_restitution', 'hydrostatics', 'immersion_errors', 'initial_state', 'limit_commands', 'network_boundary_jacobian', 'network_jacobian', 'network_residual', 'newton_euler_residual', 'node_heads', 'normal_force', 'pump_conditions', 'pump_heads', 'rectangle_rotation_coefficient', 'rectangle_translation_coefficient', 'regularised_coulomb_friction', 'restitution_from_hunt_crossley_damping', 'rigid_body_mass_matrix', 'rotation_from_heel_trim_yaw', 'section_properties_from_plates', 'solve_steady', 'sounding_table', 'spring_force', 'tank_states']
 class InputError(ValueError):
     """
     Bad input: the message names the field, the value and what was expected.
@@ -749,7 +749,23 @@ class NodeSpec:
     """
     kind: NodeKind
     name: str
-    def __init__(self, name: str, kind: NodeKind = ...) -> None:
+    def __init__(self, name: str, kind: NodeKind = ..., entrance_loss_coefficient: typing.SupportsFloat | typing.SupportsIndex = 0.5, exit_loss_coefficient: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+        ...
+    @property
+    def entrance_loss_coefficient(self) -> float:
+        """
+        boundary node: K of the flow out of it into a link (default 0.5)
+        """
+    @entrance_loss_coefficient.setter
+    def entrance_loss_coefficient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def exit_loss_coefficient(self) -> float:
+        """
+        boundary node: K of the flow from a link into it (default 1.0)
+        """
+    @exit_loss_coefficient.setter
+    def exit_loss_coefficient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class LinkSpec:
     """
@@ -824,6 +840,30 @@ class LinkSpec:
     def loss_coefficient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def max_flow(self) -> float | None:
+        """
+        pump run-out flow at rated speed, m³/s (None: 1.2 × rated flow)
+        """
+    @max_flow.setter
+    def max_flow(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def npsh_required(self) -> float | None:
+        """
+        pump NPSH required at the rated point, m (None: the default rule; 0: not checked)
+        """
+    @npsh_required.setter
+    def npsh_required(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def position(self) -> typing.Annotated[list[float], "FixedSize(3)"]:
+        """
+        pump impeller position, body frame, m
+        """
+    @position.setter
+    def position(self, arg0: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(3)"]) -> None:
+        ...
+    @property
     def rated_flow(self) -> float:
         """
         pump rated flow, m³/s
@@ -879,6 +919,14 @@ class NetworkOptions:
     def __init__(self) -> None:
         ...
     @property
+    def atmospheric_pressure(self) -> float:
+        """
+        Pa
+        """
+    @atmospheric_pressure.setter
+    def atmospheric_pressure(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def check_valve_band(self) -> float:
         """
         m
@@ -893,6 +941,14 @@ class NetworkOptions:
         """
     @closed_link_conductance.setter
     def closed_link_conductance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def density(self) -> float:
+        """
+        kg/m³ (NPSH)
+        """
+    @density.setter
+    def density(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def g(self) -> float:
@@ -919,6 +975,14 @@ class NetworkOptions:
     def kinematic_viscosity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def limit_band(self) -> float:
+        """
+        ε of the pump limits' smooth minima, fraction of n² H₀
+        """
+    @limit_band.setter
+    def limit_band(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def pump_regularisation_fraction(self) -> float:
         """
         pumps' Q_ε / rated flow
@@ -933,6 +997,14 @@ class NetworkOptions:
         """
     @regularisation_velocity.setter
     def regularisation_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def vapour_pressure(self) -> float:
+        """
+        Pa
+        """
+    @vapour_pressure.setter
+    def vapour_pressure(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class NetworkSpec:
     """
@@ -966,6 +1038,12 @@ class PipeNetwork:
         ...
     @property
     def boundary_count(self) -> int:
+        ...
+    @property
+    def boundary_entrance_loss(self) -> list[float]:
+        ...
+    @property
+    def boundary_exit_loss(self) -> list[float]:
         ...
     @property
     def boundary_names(self) -> list[str]:
@@ -1007,8 +1085,28 @@ class PipeNetwork:
     def orifice_names(self) -> list[str]:
         ...
     @property
+    def pump_max_flow(self) -> list[float]:
+        """
+        run-out flow, m³/s
+        """
+    @property
     def pump_names(self) -> list[str]:
         ...
+    @property
+    def pump_npsh_required(self) -> list[float]:
+        """
+        NPSH required at the rated point, m
+        """
+    @property
+    def pump_position(self) -> list[typing.Annotated[list[float], "FixedSize(3)"]]:
+        """
+        body frame, m
+        """
+    @property
+    def pump_rated_flow(self) -> list[float]:
+        """
+        m³/s
+        """
     @property
     def row_indices(self) -> list[int]:
         ...
@@ -1052,6 +1150,14 @@ class NetworkInputs:
         ...
     @outflow_factor.setter
     def outflow_factor(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def pump_elevation(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        per pump: impeller elevation in the earth frame, m
+        """
+    @pump_elevation.setter
+    def pump_elevation(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def pump_failed(self) -> list[bool]:
@@ -2046,6 +2152,14 @@ class VesselModel:
     bottom: HeightMap | None
     def __init__(self) -> None:
         ...
+    @property
+    def girder(self) -> GirderModel | None:
+        """
+        The vessel's hull girder (a GirderModel on its slab stations; its coupling is the dock girder's), or None for a rigid vessel.
+        """
+    @girder.setter
+    def girder(self, arg0: GirderModel | None) -> None:
+        ...
 class RailCrane:
     """
     A crane on a rail along the dock's body x axis (simulation/coupled_model.hpp): its mass is not in the dock's lightship; its position and speed along the rail are DAE states.
@@ -2482,6 +2596,11 @@ class Simulation:
     @property
     def valve_names(self) -> list[str]:
         ...
+    @property
+    def vessel_girder_stations(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        The vessel's hull-girder stations x (m, vessel body x), empty for a rigid vessel.
+        """
 class ControllerSensors:
     """
     What a controller sees at a sample time (SI, angles in rad; per tank, valve, pump and block in the model's order).
@@ -2909,6 +3028,10 @@ def darcy_friction_factor(reynolds: typing.SupportsFloat | typing.SupportsIndex,
     """
     Darcy friction factor f(Re, ε/D): laminar 64/Re, C¹ transition, turbulent law.
     """
+def default_npsh_required(rated_flow: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    NPSH_R (m) of the default rule (n √Q_r / S)^(4/3), n = 1450 rpm, S = 165.
+    """
 def dock_freeboards(decks: DockDecks, draft: typing.SupportsFloat | typing.SupportsIndex, heel: typing.SupportsFloat | typing.SupportsIndex = 0.0, trim: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict:
     """
     Least freeboards (m) of the pontoon deck on the centreline and at the wing walls and of the top deck, at mid-ship draught `draft` (m), heel and trim (deg).
@@ -2979,9 +3102,13 @@ def normal_force(law: BlockLaw, penetration: typing.SupportsFloat | typing.Suppo
     """
     F_n = max(0, F_s(δ)(1 + α δ̇)) for δ > 0 (m, m/s), never tension.
     """
+def pump_conditions(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> dict:
+    """
+    Per pump: npsh_available, npsh_required (m), runout and cavitating (1/0), as a dict.
+    """
 def pump_heads(network: PipeNetwork, inputs: NetworkInputs, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
-    Pump heads H(Q, n), m.
+    Pump heads H_eff, m: the head each pump gives (its curve less what its limits take).
     """
 def rectangle_rotation_coefficient(b_over_a: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
