@@ -71,7 +71,8 @@ def test_the_trapezoid_has_the_mass_and_lcg(lcg: float) -> None:
 
 def _vessel_file(tmp_path: Path, girder: str) -> Path:
     text = (VESSELS / "rv115.toml").read_text()
-    text = text.replace('file = "rv115.stl"', f'file = "{(VESSELS / "rv115.stl").as_posix()}"')
+    for name in ("rv115.stl", "rv115_hydrodynamics.nc"):  # the files it names, by absolute path
+        text = text.replace(f'file = "{name}"', f'file = "{(VESSELS / name).as_posix()}"')
     path = tmp_path / "v.toml"
     path.write_text(text + "\n[hull_girder]\n" + girder)
     return path
