@@ -53,22 +53,29 @@ def rule_moment_of_inertia(length: float, breadth: float, block_coefficient: flo
     return cm4 * 1e-8
 
 
+def _steel_section(
+    second_moment: float, shear_area: float, modulus: float, depth: float, area: float
+) -> _core.SectionProperties:
+    """A steel section (E, ν of hull steel) with its neutral axis at mid-depth."""
+    return _core.SectionProperties(
+        youngs_modulus=STEEL_E,
+        shear_modulus=STEEL_E / (2.0 * (1.0 + STEEL_POISSON)),
+        area=area,
+        neutral_axis_z=depth / 2.0,
+        second_moment=second_moment,
+        shear_area=shear_area,
+        section_modulus_deck=modulus,
+        section_modulus_bottom=modulus,
+    )
+
+
 def equivalent_box_section(
     second_moment: float, breadth: float, depth: float
 ) -> _core.SectionProperties:
     """The thin-walled rectangular tube of breadth × depth with moment of inertia I (m⁴)."""
     t = second_moment / (depth**2 * (breadth / 2.0 + depth / 6.0))
-    modulus = 2.0 * second_moment / depth
-    return _core.SectionProperties(
-        youngs_modulus=STEEL_E,
-        shear_modulus=STEEL_E / (2.0 * (1.0 + STEEL_POISSON)),
-        area=2.0 * (breadth + depth) * t,
-        neutral_axis_z=depth / 2.0,
-        second_moment=second_moment,
-        shear_area=2.0 * depth * t,
-        section_modulus_deck=modulus,
-        section_modulus_bottom=modulus,
-    )
+    area = 2.0 * (breadth + depth) * t
+    return _steel_section(second_moment, 2.0 * depth * t, 2.0 * second_moment / depth, depth, area)
 
 
 def trapezoid_mass_per_length(
@@ -131,16 +138,7 @@ def vessel_girder_model(
             z = 2.0 * ei / STEEL_E / depth
         g = STEEL_E / (2.0 * (1.0 + STEEL_POISSON))
         props = [
-            _core.SectionProperties(
-                youngs_modulus=STEEL_E,
-                shear_modulus=g,
-                area=ga_e / g,
-                neutral_axis_z=depth / 2.0,
-                second_moment=ei_e / STEEL_E,
-                shear_area=ga_e / g,
-                section_modulus_deck=z_e,
-                section_modulus_bottom=z_e,
-            )
+            _steel_section(ei_e / STEEL_E, ga_e / g, z_e, depth, ga_e / g)
             for ei_e, ga_e, z_e in zip(ei, ga, z, strict=True)
         ]
     else:
@@ -150,15 +148,8 @@ def vessel_girder_model(
         )
         if girder.section_modulus:
             least = float(np.min(girder.section_modulus))
-            section = _core.SectionProperties(
-                youngs_modulus=section.youngs_modulus,
-                shear_modulus=section.shear_modulus,
-                area=section.area,
-                neutral_axis_z=section.neutral_axis_z,
-                second_moment=section.second_moment,
-                shear_area=section.shear_area,
-                section_modulus_deck=least,
-                section_modulus_bottom=least,
+            section = _steel_section(
+                section.second_moment, section.shear_area, least, depth, section.area
             )
         props = [section]
     if girder.mass_per_length:

@@ -4,7 +4,11 @@ The stop condition is an event function of the blocks' share of the vessel's wei
 two-way girder the blocks' tops move with the deflection, so the event function must see the
 girder solved at the state it is evaluated at, as the residual does (issue 18, item 2: it read
 the deflection of whatever evaluation came last, and the critical period of the docking stopped
-at 3,980 s with the recorded fraction 0.863 instead of 0.999). Tolerance: the root is located to
+at 3,980 s with the recorded fraction 0.863 instead of 0.999). Two-way with the flexible vessel
+(the default) the girders' iteration may not converge from the warm start of an event
+evaluation where the vessel's flat bottom leaves the water; the event then reads the last
+accepted deflection instead of a half-converged iterate (which stopped the phase at 4,820 s
+with 0.981): it ends at 5,044 s with 0.999000. Tolerance: the root is located to
 IDA's time tolerance; the fraction changes by ~2e-4 per second at landing, so 1e-3 of the
 threshold is far outside what a correctly located root misses by and far inside 0.863.
 """

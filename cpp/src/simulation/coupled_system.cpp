@@ -195,7 +195,13 @@ int CoupledSystem::roots(double /*t*/, const Eigen::Ref<const Eigen::VectorXd>& 
   const bool deflected = girder_ != nullptr && girder_->two_way() && stops_->watches_blocks();
   if (deflected) {
     evaluate_stage(y);
-    girder_->solve(context_, y, yp);
+    if (!girder_->solve(context_, y, yp)) {
+      // Not converged from this warm start: an iterate between two contact states would give
+      // a spurious root; the last accepted deflection is the better guess (as the residual's
+      // retry starts from it).
+      girder_->reject();
+      evaluate_stage(y);
+    }
   }
   for (auto& component : components_) {
     const int n = component->root_count();

@@ -147,29 +147,16 @@ void BeamPairSolver::solve(BeamWorkspace& wa, const Eigen::Ref<const Eigen::Vect
     const Index r = b_.reduced_index(2 * j);
     if (r >= 0) rhs_(size_a_ + r) += springs_b_(j) * ub(2 * j);
   }
+  link_forces(ua, ub, forces_);  // the links' law at u: F⁻¹ C u
   for (std::size_t i = 0; i < links_.size(); ++i) {
     const BeamLink& l = links_[i];
-    gaps_(static_cast<Index>(i)) =
-        ua(2 * l.node_a) -
-        b_.shape_functions(l.element_b, l.xi_b).dot(ub.segment<4>(2 * l.element_b));
-  }
-  for (std::size_t g = 0; g + 1 < group_start_.size(); ++g) {
-    const Index first = group_start_[g], size = group_start_[g + 1] - first;
-    const double* inverse = inverse_.data() + inverse_start_[g];
-    for (Index p = 0; p < size; ++p) {
-      const auto i = static_cast<std::size_t>(members_[static_cast<std::size_t>(first + p)]);
-      double force = 0.0;  // the link's force at u: Σ_q (F⁻¹)_pq gap_q
-      for (Index q = 0; q < size; ++q) {
-        force += inverse[p * size + q] * gaps_(members_[static_cast<std::size_t>(first + q)]);
-      }
-      const BeamLink& l = links_[i];
-      const Index r = a_.reduced_index(2 * l.node_a);
-      if (r >= 0) rhs_(r) += force;
-      const Eigen::Vector4d n = b_.shape_functions(l.element_b, l.xi_b);
-      for (int m = 0; m < 4; ++m) {
-        const Index rb = b_.reduced_index(2 * l.element_b + m);
-        if (rb >= 0) rhs_(size_a_ + rb) -= force * n(m);
-      }
+    const double force = forces_(static_cast<Index>(i));
+    const Index r = a_.reduced_index(2 * l.node_a);
+    if (r >= 0) rhs_(r) += force;
+    const Eigen::Vector4d n = b_.shape_functions(l.element_b, l.xi_b);
+    for (int m = 0; m < 4; ++m) {
+      const Index rb = b_.reduced_index(2 * l.element_b + m);
+      if (rb >= 0) rhs_(size_a_ + rb) -= force * n(m);
     }
   }
   factor_.solve(rhs_, solution_);
@@ -208,6 +195,7 @@ void BeamPairSolver::group_links() {
   inverse_start_.assign(1, 0);
   inverse_.clear();
   gaps_.setZero(n);
+  forces_.setZero(n);
   std::vector<char> taken(links_.size(), 0);
   for (Index i = 0; i < n; ++i) {
     if (taken[static_cast<std::size_t>(i)] || !(links_[static_cast<std::size_t>(i)].stiffness > 0.0)) continue;

@@ -99,7 +99,8 @@ class BeamPairSolver {
   // group) and each group's F⁻¹ (row-major, size² entries), with the groups' offsets.
   std::vector<Eigen::Index> members_, group_start_, inverse_start_;
   std::vector<double> inverse_;
-  Eigen::VectorXd gaps_;  // per link: cᵀ u at the current displacements
+  Eigen::VectorXd gaps_;    // per link: cᵀ u at the current displacements
+  Eigen::VectorXd forces_;  // per link: its force at them (solve's F⁻¹ C u)
   Eigen::VectorXd rhs_, solution_;
   FactorStatus status_ = FactorStatus::kLibraryError;
   std::int64_t factorizations_ = 0, analyses_ = 0;
