@@ -13,7 +13,7 @@ themselves recomputed by hand from the recorded attitude, and the planned draugh
 - ``deballasting_slow_pump_auto.toml`` (AP.pump at 0.7): as deballasting_auto_ideal, a harder case;
 - ``vessel_docking.toml`` under automatic control against ``vessel_docking_manual.toml``: the
   thesis' result for its dock, max roll < 0.13° and max pitch < 0.04° through the whole
-  operation, against 2.3° and 0.9° uncontrolled;
+  operation, against 2.2° and 0.8° uncontrolled;
 - mode "auto" on one scenario that ballasts, holds and de-ballasts: every recorded valve
   command is the modified P law of the attitude and net tank flow at the sample before;
 - the PI variant's lasting error within the dead band, and the trajectory controller's tracking
