@@ -2,11 +2,13 @@
 // Allocation counter for tests (glibc only): an executable that includes this header (in one
 // translation unit) interposes malloc/calloc/realloc, so every heap allocation of the process
 // (operator new, Eigen's aligned_malloc, CHOLMOD through SuiteSparse_config's malloc_func) is
-// counted while `g_counting` is on. FLOATDOCK_COUNT_ALLOCATIONS is 1 where counting works.
+// counted while `g_counting` is on. FLOATDOCK_COUNT_ALLOCATIONS is 1 where counting works: not
+// under AddressSanitizer, whose runtime calls malloc through dlsym before its shadow memory is
+// mapped (an instrumented read of g_counting there crashes the test executable at its start).
 #include <atomic>
 #include <cstddef>
 
-#if defined(__GLIBC__)
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
 #define FLOATDOCK_COUNT_ALLOCATIONS 1
 namespace {
 std::atomic<bool> g_counting{false};
