@@ -8,12 +8,13 @@
 #include <atomic>
 #include <cstddef>
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
-#define FLOATDOCK_COUNT_ALLOCATIONS 1
 namespace {
-std::atomic<bool> g_counting{false};
+std::atomic<bool> g_counting{false};  // (declared everywhere: the tests skip where it does not count)
 std::atomic<long> g_allocations{0};
 }  // namespace
+
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#define FLOATDOCK_COUNT_ALLOCATIONS 1
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
